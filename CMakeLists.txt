@@ -18,6 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
@@ -29,7 +30,7 @@ add_library(salto::salto ALIAS salto)
 target_include_directories(salto
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(salto PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(salto PUBLIC Eigen3::Eigen Threads::Threads PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 set_target_properties(salto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 

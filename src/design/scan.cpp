@@ -42,87 +42,115 @@ std::string ScanOptions::Check() const {
   return "";
 }
 
-ScanResult Scan(const BodyModel& body, const Technique& technique, const ScanOptions& options) {
+namespace {
+
+// What every point of one scan shares.
+struct ScanContext {
+  const BodyModel& body;
+  const Technique& technique;
+  const ScanOptions& options;
+  KickEstimate kick;
+};
+
+bool Fatal(const DesignError& e) {
+  return e.kind() == DesignError::Kind::kBadRequest || e.kind() == DesignError::Kind::kNotSteady;
+}
+
+ScanRow ComputeRow(const ScanContext& c, int n, double l) {
+  const double m = c.options.somersaults, I_yy = c.kick.somersault_inertia;
+  ScanRow row;
+  row.twists = n;
+  row.l = l;
+  if (n == 0) {
+    row.flight_time = row.pure_somersault = kTwoPi * m * I_yy / l;
+    row.feasible = true;
+    return row;
+  }
+  try {
+    const TwistCore core = SolveTwistCore(c.body, c.technique, n, l, c.options.design);
+    row.tau3 = core.tau3;
+    row.tau4 = core.tau4;
+    row.pure_somersault = core.PureSomersaultTime(m, I_yy);
+    row.flight_time = c.technique.move_time + core.tau3 + core.tau4 + row.pure_somersault;
+    row.feasible = row.pure_somersault >= -kZeroTime;
+  } catch (const DesignError& e) {
+    if (Fatal(e)) throw;
+    row.flight_time = row.pure_somersault = row.tau3 = row.tau4 = kNaN;
+  }
+  return row;
+}
+
+TwistLimit ComputeLimit(const ScanContext& c, int n) {
+  const ScanOptions& o = c.options;
+  const double m = o.somersaults, I_yy = c.kick.somersault_inertia;
+  TwistLimit lim;
+  lim.twists = n;
+  if (n == 0) {
+    lim.reachable = true;
+    lim.l_max = std::numeric_limits<double>::infinity();
+    lim.min_flight_time = 0;
+    lim.fits_range = true;
+    lim.l_low = kTwoPi * m * I_yy / o.flight_max;
+    lim.l_high = kTwoPi * m * I_yy / o.flight_min;
+    return lim;
+  }
+  lim.min_somersaults = n * c.kick.rotation / kTwoPi;
+  lim.l_max = lim.min_flight_time = lim.l_low = lim.l_high = kNaN;
+  try {
+    const MinimumFlight mf = FindMinimumFlight(c.body, c.technique, m, n, o.design);
+    lim.reachable = true;
+    lim.l_max = mf.l;
+    lim.limit = mf.limit;
+    lim.min_flight_time = mf.flight_time;
+    lim.fits_range = mf.flight_time <= o.flight_max;
+    if (lim.fits_range) {
+      lim.l_low = DesignDive(c.body, c.technique, {m, n, o.flight_max}, o.design).l;
+      lim.l_high = mf.flight_time >= o.flight_min
+                       ? mf.l
+                       : DesignDive(c.body, c.technique, {m, n, o.flight_min}, o.design).l;
+    } else {
+      lim.reason = fmt::format(
+          "{} twist{} with {} somersaults need at least {:.3f} s of "
+          "flight ({}), more than {} s",
+          n, n == 1 ? "" : "s", m, mf.flight_time, mf.Where(), o.flight_max);
+    }
+  } catch (const DesignError& e) {
+    if (Fatal(e)) throw;
+    lim.reason = e.what();
+  }
+  return lim;
+}
+
+}  // namespace
+
+ScanResult Scan(const BodyModel& body, const Technique& technique, const ScanOptions& options,
+                const ParallelOptions& parallel) {
   const std::string why = options.Check();
   if (!why.empty()) throw DesignError(DesignError::Kind::kBadRequest, why);
   // the kick estimate checks the technique and the somersault shape, and carries I_yy
-  const KickEstimate kick = EstimateKick(body, technique);
-  const double I_yy = kick.somersault_inertia;
-  const double m = options.somersaults, tau = technique.move_time;
-  ScanResult result;
-  result.options = options;
+  const ScanContext context{body, technique, options, EstimateKick(body, technique)};
   std::vector<double> grid;
   for (int k = 0;; ++k) {
     const double l = options.l_min + k * options.l_step;
     if (l > options.l_max * (1 + 1e-12)) break;
     grid.push_back(l);
   }
-  for (int n = 0; n <= options.max_twists; ++n) {
-    for (double l : grid) {
-      ScanRow row;
-      row.twists = n;
-      row.l = l;
-      if (n == 0) {
-        row.flight_time = row.pure_somersault = kTwoPi * m * I_yy / l;
-        row.feasible = true;
-      } else {
-        try {
-          const TwistCore core = SolveTwistCore(body, technique, n, l, options.design);
-          row.tau3 = core.tau3;
-          row.tau4 = core.tau4;
-          row.pure_somersault = core.PureSomersaultTime(m, I_yy);
-          row.flight_time = tau + core.tau3 + core.tau4 + row.pure_somersault;
-          row.feasible = row.pure_somersault >= -kZeroTime;
-        } catch (const DesignError& e) {
-          if (e.kind() == DesignError::Kind::kBadRequest ||
-              e.kind() == DesignError::Kind::kNotSteady)
-            throw;
-          row.flight_time = row.pure_somersault = row.tau3 = row.tau4 = kNaN;
-        }
-      }
-      result.rows.push_back(row);
-    }
-
-    TwistLimit lim;
-    lim.twists = n;
-    if (n == 0) {
-      lim.reachable = true;
-      lim.l_max = std::numeric_limits<double>::infinity();
-      lim.min_flight_time = 0;
-      lim.fits_range = true;
-      lim.l_low = kTwoPi * m * I_yy / options.flight_max;
-      lim.l_high = kTwoPi * m * I_yy / options.flight_min;
+  const std::size_t per_n = grid.size(), num_n = options.max_twists + 1;
+  ScanResult result;
+  result.options = options;
+  result.rows.resize(num_n * per_n);
+  result.limits.resize(num_n);
+  // one item per row, then one per limit; each writes only its own slot
+  ParallelFor(num_n * per_n + num_n, parallel, [&](std::size_t i) {
+    if (i < num_n * per_n) {
+      result.rows[i] = ComputeRow(context, static_cast<int>(i / per_n), grid[i % per_n]);
     } else {
-      lim.min_somersaults = n * kick.rotation / kTwoPi;
-      lim.l_max = lim.min_flight_time = lim.l_low = lim.l_high = kNaN;
-      try {
-        const MinimumFlight mf = FindMinimumFlight(body, technique, m, n, options.design);
-        lim.reachable = true;
-        lim.l_max = mf.l;
-        lim.limit = mf.limit;
-        lim.min_flight_time = mf.flight_time;
-        lim.fits_range = mf.flight_time <= options.flight_max;
-        if (lim.fits_range) {
-          lim.l_low = DesignDive(body, technique, {m, n, options.flight_max}, options.design).l;
-          lim.l_high =
-              mf.flight_time >= options.flight_min
-                  ? mf.l
-                  : DesignDive(body, technique, {m, n, options.flight_min}, options.design).l;
-        } else {
-          lim.reason = fmt::format(
-              "{} twist{} with {} somersaults need at least {:.3f} s of "
-              "flight ({}), more than {} s",
-              n, n == 1 ? "" : "s", m, mf.flight_time, mf.Where(), options.flight_max);
-        }
-      } catch (const DesignError& e) {
-        if (e.kind() == DesignError::Kind::kBadRequest || e.kind() == DesignError::Kind::kNotSteady)
-          throw;
-        lim.reason = e.what();
-      }
+      const std::size_t n = i - num_n * per_n;
+      result.limits[n] = ComputeLimit(context, static_cast<int>(n));
     }
-    if (lim.fits_range) result.max_feasible_twists = n;
-    result.limits.push_back(lim);
-  }
+  });
+  for (const TwistLimit& lim : result.limits)
+    if (lim.fits_range) result.max_feasible_twists = lim.twists;
   return result;
 }
 

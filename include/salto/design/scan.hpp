@@ -9,6 +9,7 @@
 
 #include "salto/body.hpp"
 #include "salto/design/designer.hpp"
+#include "salto/parallel.hpp"
 
 namespace salto::design {
 
@@ -63,7 +64,11 @@ struct ScanResult {
 
 /// Scans the technique on the body. Throws DesignError kBadRequest for bad options or a
 /// technique that does not fit; other failures at single points become infeasible rows.
-ScanResult Scan(const BodyModel& body, const Technique& technique, const ScanOptions& options);
+/// The points (one per row, one limit per n) are independent and run on parallel.threads
+/// threads; the result is the same bit for bit for every thread count. parallel.progress counts
+/// points: rows.size() + max_twists + 1 of them.
+ScanResult Scan(const BodyModel& body, const Technique& technique, const ScanOptions& options,
+                const ParallelOptions& parallel = {});
 
 /// The rows as CSV with the header "twists,l,flight_time,pure_somersault,tau3,tau4,feasible"
 /// (shortest round-trip numbers, nan where undefined, feasible as 0/1).
