@@ -3,7 +3,9 @@
 #include <algorithm>
 // GCC 12 reports odeint's stepper copy as maybe-uninitialized (its scratch buffers are resized
 // before first use); silence that one false positive for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/numeric/odeint.hpp>
 #include <cassert>
 #include <cmath>
@@ -23,16 +25,24 @@ Eigen::Vector3d MomentumOf(const DiveState& x, double l_ref) {
   return l_ref * Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
+constexpr IntegratorInfo kIntegrators[] = {
+    {Integrator::kRungeKuttaFehlberg78, "rkf78", "Runge-Kutta-Fehlberg 7(8)"},
+    {Integrator::kCashKarp54, "cash_karp54", "Cash-Karp 4(5)"},
+    {Integrator::kDormandPrince5, "dopri5", "Dormand-Prince 5(4)"},
+    {Integrator::kBulirschStoer, "bulirsch_stoer", "Bulirsch-Stoer extrapolation"},
+};
+
 // The driver of one simulation: steps interval by interval, observes accepted steps, and takes
-// extra steps off the trajectory for the samples.
-template <class ErrorStepper>
+// extra steps off the trajectory for the samples. Controlled is an odeint controlled stepper.
+template <class Controlled>
 class Driver {
  public:
-  Driver(const Dive& dive, const SimulateOptions& options, ReducedDynamics* system)
+  Driver(const Dive& dive, const SimulateOptions& options, ReducedDynamics* system,
+         Controlled controlled)
       : dive_(dive),
         options_(options),
         system_(*system),
-        controlled_(odeint::make_controlled(options.rtol, options.rtol, ErrorStepper())),
+        controlled_(std::move(controlled)),
         l0_(dive.L0_B.norm()),
         l_W0_(dive.L0_B),
         R_WpW_(MomentumFrame(dive.L0_B)) {}
@@ -71,6 +81,7 @@ class Driver {
       double a = t;
       for (double p : pieces) {
         system_.SetInterval(a, p);
+        rate_ = -1;
         Integrate(x, a, p, dt);
         a = p;
       }
@@ -99,10 +110,11 @@ class Driver {
       if (result_.diagnostics.steps + result_.diagnostics.rejected_steps >= options_.max_steps)
         throw SimulationError("more than " + std::to_string(options_.max_steps) +
                               " integration steps; loosen rtol or shorten the flight");
-      // cap the step so the body turns at most max_step_angle
-      const double w = system_.Omega(x, t).norm();
+      // cap the step so the body turns at most max_step_angle, at the rate of the last step
+      // (|Omega| at the start of the flight and of each interval, whose shape may jump)
+      if (rate_ < 0) rate_ = system_.Omega(x, t).norm();
       double h = dt;
-      if (w > 0) h = std::min(h, options_.max_step_angle / w);
+      if (rate_ > 0) h = std::min(h, options_.max_step_angle / rate_);
       bool to_end = false;
       if (t + h >= t1 - 1e-14 * std::max(1.0, std::abs(t1))) {
         h = t1 - t;
@@ -122,6 +134,7 @@ class Driver {
       // keep the suggestion of a full step, not of one shortened to land on t1
       dt = to_end ? std::max(dt, h_try) : h_try;
       Accept(x_old, t_old, x, t);
+      rate_ = QuaternionOf(x_old).angularDistance(QuaternionOf(x)) / (t - t_old);
     }
   }
 
@@ -148,12 +161,28 @@ class Driver {
         EmitSamplesAt(ts, x, &angles_);
       } else {
         DiveState xs = x_old;
-        controlled_.stepper().do_step(std::ref(system_), xs, t_old, ts - t_old);
+        StepOff(xs, t_old, ts);
         EmitSamplesAt(ts, xs, &angles_);
       }
     }
     angles_ = Follow(angles_, q);
     result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
+  }
+
+  // Advances x from t0 to t1 < t0 + (the accepted step from t0), off the trajectory.
+  void StepOff(DiveState& x, double t0, double t1) {
+    if constexpr (requires { controlled_.stepper(); }) {
+      // a shorter step than an accepted one of the same method: one step is accurate enough
+      controlled_.stepper().do_step(std::ref(system_), x, t0, t1 - t0);
+    } else {
+      // extrapolation methods have no single step: a copy of the controller goes there
+      Controlled controlled = controlled_;
+      double t = t0, h = t1 - t0;
+      while (t1 - t > 1e-15 * std::max(1.0, std::abs(t1))) {
+        h = std::min(h, t1 - t);
+        controlled.try_step(std::ref(system_), x, t, h);  // advances t on success
+      }
+    }
   }
 
   // Restores |L_B| = l and |q_WB| = 1 by scaling.
@@ -189,11 +218,12 @@ class Driver {
   const Dive& dive_;
   const SimulateOptions& options_;
   ReducedDynamics& system_;
-  odeint::controlled_runge_kutta<ErrorStepper> controlled_;
+  Controlled controlled_;
   double l0_;
   Eigen::Vector3d l_W0_;
   Eigen::Matrix3d R_WpW_;
   double l_hat_ = 0;
+  double rate_ = -1;  // rad/s: body rotation rate of the last step; < 0 until known
   BodyAngles angles_;
   std::vector<double> sample_times_;
   size_t next_sample_ = 0;
@@ -219,18 +249,42 @@ bool SimulateOptions::IsValid(std::string* error) const {
 double SimulationResult::somersaults() const { return angles.somersault / (2 * std::numbers::pi); }
 double SimulationResult::twists() const { return angles.twist / (2 * std::numbers::pi); }
 
+std::span<const IntegratorInfo> Integrators() { return kIntegrators; }
+
+const char* IntegratorName(Integrator integrator) {
+  for (const IntegratorInfo& i : kIntegrators)
+    if (i.integrator == integrator) return i.name;
+  assert(false);
+  return "";
+}
+
+std::optional<Integrator> IntegratorNamed(std::string_view name) {
+  for (const IntegratorInfo& i : kIntegrators)
+    if (name == i.name) return i.integrator;
+  return std::nullopt;
+}
+
 SimulationResult Simulate(const Dive& dive, const SimulateOptions& options) {
   assert(options.IsValid(nullptr));
   assert(dive.duration > 0);
   const double l0 = dive.L0_B.norm();
   ReducedDynamics system(dive.body, dive.motion, l0 > 0 ? l0 : 1.0);
+  const double tol = options.rtol;
+  // each method runs with the same absolute and relative tolerance on the order-one state
+  auto run = [&](auto controlled) {
+    return Driver<decltype(controlled)>(dive, options, &system, std::move(controlled)).Run();
+  };
   switch (options.integrator) {
     case Integrator::kCashKarp54:
-      return Driver<odeint::runge_kutta_cash_karp54<DiveState>>(dive, options, &system).Run();
+      return run(odeint::make_controlled(tol, tol, odeint::runge_kutta_cash_karp54<DiveState>()));
+    case Integrator::kDormandPrince5:
+      return run(odeint::make_controlled(tol, tol, odeint::runge_kutta_dopri5<DiveState>()));
+    case Integrator::kBulirschStoer:
+      return run(odeint::bulirsch_stoer<DiveState>(tol, tol));
     case Integrator::kRungeKuttaFehlberg78:
       break;
   }
-  return Driver<odeint::runge_kutta_fehlberg78<DiveState>>(dive, options, &system).Run();
+  return run(odeint::make_controlled(tol, tol, odeint::runge_kutta_fehlberg78<DiveState>()));
 }
 
 }  // namespace salto

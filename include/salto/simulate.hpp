@@ -4,7 +4,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "salto/dive.hpp"
@@ -12,11 +15,28 @@
 
 namespace salto {
 
-/// Embedded Runge-Kutta pairs from Boost.Odeint, all with adaptive step size.
+/// Adaptive integrators from Boost.Odeint (docs/performance.md has their work-precision
+/// diagram, from which the default is chosen).
 enum class Integrator {
-  kRungeKuttaFehlberg78,  ///< order 7(8), 13 stages: the default, best at tight tolerances
-  kCashKarp54,            ///< order 4(5), 6 stages
+  kRungeKuttaFehlberg78,  ///< embedded Runge-Kutta 7(8), 13 stages: the default
+  kCashKarp54,            ///< embedded Runge-Kutta 4(5), 6 stages
+  kDormandPrince5,        ///< embedded Runge-Kutta 5(4), 7 stages, first same as last
+  kBulirschStoer,         ///< Gragg-Bulirsch-Stoer extrapolation with order control
 };
+
+/// An integrator's name (as in dive options, the command line, JSON and Python) and what it is.
+struct IntegratorInfo {
+  Integrator integrator;
+  const char* name;         ///< e.g. "rkf78"
+  const char* description;  ///< e.g. "Runge-Kutta-Fehlberg 7(8)"
+};
+
+/// Every integrator, the default first.
+std::span<const IntegratorInfo> Integrators();
+/// The name of an integrator ("rkf78", "cash_karp54", "dopri5", "bulirsch_stoer").
+const char* IntegratorName(Integrator integrator);
+/// The integrator of a name, or nullopt.
+std::optional<Integrator> IntegratorNamed(std::string_view name);
 
 /// Options of Simulate, with defaults (Ceres-style: each documented, checked by IsValid).
 struct SimulateOptions {

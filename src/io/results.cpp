@@ -54,7 +54,7 @@ std::string ResultJson(const Dive& dive, const SimulationResult& r, const Simula
                         {"rhs_evaluations", d.rhs_evaluations}};
   doc["options"] = {
       {"rtol", o.rtol},
-      {"integrator", o.integrator == Integrator::kCashKarp54 ? "cash_karp54" : "rkf78"}};
+      {"integrator", IntegratorName(o.integrator)}};
   if (!r.samples.t.empty()) {
     json t = json::array(), L = json::array(), q = json::array(), s = json::array(),
          tilt = json::array(), w = json::array();
