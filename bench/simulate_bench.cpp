@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <random>
 
+#include "salto/batch.hpp"
+#include "salto/design/scan.hpp"
 #include "salto/dynamics.hpp"
+#include "salto/presets/one_arm_diver.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
 
@@ -68,6 +71,37 @@ void RhsEvaluation(benchmark::State& state) {
   state.counters["segments"] = n;
 }
 BENCHMARK(RhsEvaluation)->Arg(2)->Arg(3)->Arg(5)->Arg(9)->Arg(15)->Arg(30)->Arg(60);
+
+// Thread speed-up of a batch: 64 copies of the designed 1.5-somersault 2-twist dive, on
+// state.range(0) threads. Wall time is what matters here (real_time), and the speed-up is the
+// ratio of the threads-1 and threads-2 rows of the same run (docs/performance.md).
+void BatchThreads(benchmark::State& state) {
+  const salto::Dive dive = salto::io::LoadDiveFile(std::string(SALTO_EXAMPLES_DIR) +
+                                                   "/designed_1.5_somersaults_2_twists.yaml");
+  const std::vector<salto::Dive> dives(64, dive);
+  const salto::ParallelOptions parallel{static_cast<int>(state.range(0)), {}};
+  for (auto _ : state) {
+    const auto results = salto::SimulateBatch(dives, {}, parallel);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["dives"] = static_cast<double>(dives.size());
+  state.counters["threads"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BatchThreads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The same for a scan (the paper's figure for the one-arm diver: 5 x 25 points).
+void ScanThreads(benchmark::State& state) {
+  const salto::BodyModel body = salto::BodyModel::Build(salto::OneArmDiver());
+  const salto::design::ScanOptions options;
+  const salto::ParallelOptions parallel{static_cast<int>(state.range(0)), {}};
+  for (auto _ : state) {
+    const auto result =
+        salto::design::Scan(body, salto::design::OneArmTechnique(), options, parallel);
+    benchmark::DoNotOptimize(result.rows.data());
+  }
+  state.counters["threads"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(ScanThreads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 const int kRegistered = [] {
   const std::filesystem::path dir = SALTO_EXAMPLES_DIR;
