@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "progress.hpp"
 #include "salto/design/designer.hpp"
 #include "salto/design/scan.hpp"
 #include "salto/io/dive_file.hpp"
@@ -238,6 +239,8 @@ struct ScanArgs {
   BodyArgs body;
   design::ScanOptions scan;
   std::string csv;
+  int threads = 0;
+  bool no_progress = false;
 };
 
 int RunScan(const ScanArgs& a) {
@@ -248,7 +251,8 @@ int RunScan(const ScanArgs& a) {
   if (!why.empty()) throw BadInput(why);
   std::optional<design::ScanResult> scanned;
   try {
-    scanned = design::Scan(*r.body, r.technique, o);
+    ProgressBar bar("scan", !a.no_progress);
+    scanned = design::Scan(*r.body, r.technique, o, {a.threads, bar.Callback()});
   } catch (const design::DesignError& e) {
     return Report(e);
   }
@@ -315,6 +319,11 @@ void RegisterScan(CLI::App& app, std::vector<Command>* commands) {
   cmd->add_option("--flight-max", args->scan.flight_max,
                   "longest flight of the range, s (default 2.0)");
   cmd->add_option("--csv", args->csv, "write the CSV here instead of standard output");
+  cmd->add_option("--threads", args->threads,
+                  "worker threads, 0 = one per core (default); the result does not depend on it")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--no-progress", args->no_progress,
+                "no progress bar (it is drawn only when standard error is a terminal)");
   commands->push_back({cmd, [args] { return RunScan(*args); }});
 }
 
