@@ -1,6 +1,5 @@
 #include "html_view.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -8,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "salto/mass_properties.hpp"
+#include "salto/pose.hpp"
 #include "viewer_assets.hpp"
 
 namespace salto::cli {
@@ -105,25 +104,6 @@ void Quaternion(std::string* out, const Eigen::Quaterniond& q) {
   Array(out, Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()), kUnitDigits);
 }
 
-// A segment's equivalent-inertia ellipsoid: the uniform solid ellipsoid of the segment's mass
-// with the same principal moments. Its principal axes in S are the columns of `axes` (a proper
-// rotation), its semi-axes `radii` (m), so that J_k = m (a_i^2 + a_j^2) / 5.
-struct Ellipsoid {
-  Eigen::Matrix3d axes;
-  Eigen::Vector3d radii;
-};
-
-Ellipsoid EquivalentEllipsoid(const Segment& s) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s.I_Scm_S);
-  const Eigen::Vector3d J = eig.eigenvalues();
-  const double k = 5.0 / (2.0 * s.mass);
-  const Eigen::Vector3d a2(k * (J[1] + J[2] - J[0]), k * (J[0] + J[2] - J[1]),
-                           k * (J[0] + J[1] - J[2]));
-  Ellipsoid e{eig.eigenvectors(), a2.cwiseMax(0.0).cwiseSqrt()};
-  if (e.axes.determinant() < 0) e.axes.col(2) *= -1;
-  return e;
-}
-
 }  // namespace
 
 bool HtmlViewAvailable() { return !web::ViewerScript().empty() && !web::ViewerTemplate().empty(); }
@@ -140,8 +120,8 @@ std::string DiveViewJson(const Dive& dive, const SimulationResult& r) {
   const BodyModel& body = dive.body;
   const int n_segments = body.num_segments();
 
-  std::vector<Ellipsoid> ellipsoids;
-  for (const Segment& s : body.segments()) ellipsoids.push_back(EquivalentEllipsoid(s));
+  BodyPoser poser(body);
+  const std::vector<InertiaEllipsoid>& ellipsoids = poser.ellipsoids();
 
   std::string out;
   out.reserve(256 + n_samples * (120 + 60 * n_segments));
@@ -193,7 +173,6 @@ std::string DiveViewJson(const Dive& dive, const SimulationResult& r) {
 
   // per sample, per segment: the ellipsoid posed in W about the whole-body centre of mass
   std::string t, q, L, somersault, tilt, twist, pose;
-  Workspace ws(body);
   std::vector<Eigen::Quaterniond> previous(n_segments, Eigen::Quaterniond::Identity());
   for (size_t k = 0; k < n_samples; ++k) {
     const char* sep = k ? "," : "";
@@ -210,14 +189,12 @@ std::string DiveViewJson(const Dive& dive, const SimulationResult& r) {
     twist += sep;
     Number(&twist, samples.angles[k].twist / kTurn, kTurnDigits);
 
-    dive.motion.Evaluate(samples.t[k], ws.q.data(), ws.qdot.data());
-    const MassProperties mp = ComputeMassProperties(body, ws.q.data(), ws.qdot.data(), &ws);
-    const Eigen::Matrix3d R_WB = samples.q_WB[k].normalized().toRotationMatrix();
+    const std::vector<SegmentPose>& poses = poser.Pose(dive.motion, samples.t[k], samples.q_WB[k]);
     pose += sep;
     pose += '[';
     for (int i = 0; i < n_segments; ++i) {
-      const Eigen::Vector3d centre = R_WB * (ws.p_BoScm_B[i] - mp.p_BoCm_B);
-      Eigen::Quaterniond axes(Eigen::Matrix3d(R_WB * ws.R_BS[i] * ellipsoids[i].axes));
+      const Eigen::Vector3d& centre = poses[i].p_CmScm_W;
+      Eigen::Quaterniond axes(poses[i].R_WE);
       axes.normalize();
       // continuous in time, so that the page can interpolate between samples
       if (k > 0 && axes.dot(previous[i]) < 0) axes.coeffs() *= -1;
