@@ -228,20 +228,26 @@ TEST(DesignCli, ShippedDesignedExamplesLandAndRegenerate) {
     double m;
     int n;
     double T;
+    const char* moves;  // the technique's --move options, "" for the preset's own
   };
   const auto dir = TempDir();
   for (const Example& e :
-       {Example{"designed_1.5_somersaults_1_twists.yaml", "one_arm_diver", 1.5, 1, 1.7},
-        Example{"designed_1.5_somersaults_2_twists.yaml", "one_arm_diver", 1.5, 2, 1.7},
-        Example{"designed_human_1.5_somersaults_2_twists.yaml", "human", 1.5, 2, 1.7}}) {
+       {Example{"designed_1.5_somersaults_1_twists.yaml", "one_arm_diver", 1.5, 1, 1.7, ""},
+        Example{"designed_1.5_somersaults_2_twists.yaml", "one_arm_diver", 1.5, 2, 1.7, ""},
+        Example{"designed_human_1.5_somersaults_2_twists.yaml", "human", 1.5, 2, 1.7, ""},
+        Example{"designed_human_1.5_somersaults_3_twists.yaml", "human", 1.5, 3, 1.7,
+                "--move right_shoulder_abduction:90:-20 --move left_shoulder_abduction:90:180"},
+        Example{"designed_human_1.5_somersaults_4_twists.yaml", "human", 1.5, 4, 1.9,
+                "--move right_shoulder_abduction:90:-20 --move left_shoulder_abduction:90:180 "
+                "--move left_hip_abduction:0:-20"}}) {
     const std::string file = kSource + "/examples/" + e.file;
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
     ExpectLands(SimulateJson(file, dir), e.m, e.n);
     const std::string again = (dir / "again.yaml").string();
-    char args[256];
+    char args[512];
     std::snprintf(args, sizeof args,
-                  "design -q --body %s --somersaults %g --twists %d --flight-time %g --out ",
-                  e.body, e.m, e.n, e.T);
+                  "design -q --body %s --somersaults %g --twists %d --flight-time %g %s --out ",
+                  e.body, e.m, e.n, e.T, e.moves);
     ASSERT_EQ(RunCommand(Salto(args + again)).status, 0) << e.file;
     const Dive shipped = io::LoadDiveFile(file), made = io::LoadDiveFile(again);
     EXPECT_NEAR(shipped.L0_B.y(), made.L0_B.y(), 1e-9 * made.L0_B.y()) << e.file;

@@ -47,8 +47,9 @@ TEST(ExamplesSimbodyTest, EveryPrescribableExampleAgreesWithSimbody) {
     EXPECT_LT((salto_run.L_B - simbody.L_B).norm(), kMomentumTolerance * dive.L0_B.norm()) << f;
     ++checked;
   }
-  // the default, the hand-made and designed one-arm dives, the human pike, the explicit one
-  EXPECT_GE(checked, 6);
+  // the default, the hand-made and designed one-arm dives, the designed human dives (2, 3 and
+  // 4 twists), the human pike, the explicit one
+  EXPECT_GE(checked, 9);
 }
 
 }  // namespace
