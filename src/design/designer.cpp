@@ -299,6 +299,37 @@ bool DesignOptions::IsValid(std::string* error) const {
   return true;
 }
 
+Technique ComposeTechnique(const BodyModel& body, const Technique& base,
+                           const std::vector<ShapeChange>& moves, const Motion* held_from,
+                           double move_time, Profile profile) {
+  Technique t = moves.empty() ? base : Technique{};
+  if (held_from) {
+    std::vector<double> q(body.num_coordinates()), qdot(body.num_coordinates());
+    held_from->Evaluate(0, q.data(), qdot.data());
+    for (int i = 0; i < body.num_coordinates(); ++i) {
+      const std::string& name = body.coordinate(i).name;
+      const bool named = std::any_of(moves.begin(), moves.end(),
+                                     [&](const ShapeChange& m) { return m.coordinate == name; });
+      if (!named && q[i] != 0) t.changes.push_back({name, q[i], q[i]});
+    }
+  }
+  t.changes.insert(t.changes.begin(), moves.begin(), moves.end());
+  t.move_time = move_time;
+  t.profile = profile;
+  return t;
+}
+
+std::string Describe(const DesignError& error) {
+  switch (error.kind()) {
+    case DesignError::Kind::kBadRequest:
+      return error.what();
+    case DesignError::Kind::kNoConvergence:
+      return std::string("the design did not converge: ") + error.what();
+    default:
+      return std::string("no such dive: ") + error.what();
+  }
+}
+
 double TwistCore::PureSomersaultTime(double somersaults, double somersault_inertia) const {
   return (kTwoPi * somersaults - somersault) * somersault_inertia / l;
 }

@@ -269,4 +269,21 @@ EulerTopOrbit SolveEulerTopAtEnergy(const Eigen::Vector3d& J, double energy, dou
   return o;
 }
 
+const char* FamilyName(EulerTopOrbit::Family family) {
+  using F = EulerTopOrbit::Family;
+  switch (family) {
+    case F::kAroundSmallest:
+      return "around_smallest";
+    case F::kAroundLargest:
+      return "around_largest";
+    case F::kSeparatrix:
+      return "separatrix";
+    case F::kSpherical:
+      return "spherical";
+    case F::kAtRest:
+      break;
+  }
+  return "at_rest";
+}
+
 }  // namespace salto::theory

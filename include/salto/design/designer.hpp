@@ -52,6 +52,15 @@ Technique OneArmTechnique(double move_time = 0.25);
 /// the mirror-image return relies on, so the designer adjusts tau4 (ReturnTiming::kAuto).
 Technique HumanTechnique(double move_time = 0.25);
 
+/// A technique as the fronts (salto design/scan, the Python designer) take it: `base` is a
+/// preset's own technique (empty changes for a body from a dive file); `moves`, when given,
+/// replace base's changes; `held_from`, the motion of the dive file the body came from (or
+/// null), holds every coordinate the moves do not name at its angle at t = 0. move_time (s) and
+/// profile are set; the result is not checked (Technique::Check).
+Technique ComposeTechnique(const BodyModel& body, const Technique& base,
+                           const std::vector<ShapeChange>& moves, const Motion* held_from,
+                           double move_time, Profile profile);
+
 /// The requested dive.
 struct Target {
   double somersaults = 1.5;  ///< m, turns about the momentum axis (> 0)
@@ -161,6 +170,10 @@ class DesignError : public std::runtime_error {
  private:
   Kind kind_;
 };
+
+/// The message a front shows for a DesignError: the reason, prefixed "no such dive: " where the
+/// request was valid but no dive meets it, or "the design did not converge: ".
+std::string Describe(const DesignError& error);
 
 /// Solves the twisting core at momentum l for n >= 1 twists. Throws DesignError (kNoTwist when
 /// the move starts no twisting orbit at this l or n twists do not fit: tau3 would be negative;

@@ -138,4 +138,8 @@ EulerTopOrbit SolveEulerTop(const Eigen::Vector3d& J, const Eigen::Vector3d& L_B
 /// of 2E/l^2 - 1/J_mid in double; the energy is returned as given.
 EulerTopOrbit SolveEulerTopAtEnergy(const Eigen::Vector3d& J, double energy, double l);
 
+/// The family's name in results (salto top --json, Python): "around_smallest",
+/// "around_largest", "separatrix", "spherical" or "at_rest".
+const char* FamilyName(EulerTopOrbit::Family family);
+
 }  // namespace salto::theory
