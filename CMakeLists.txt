@@ -34,11 +34,18 @@ target_link_libraries(salto PUBLIC Eigen3::Eigen Threads::Threads PRIVATE Boost:
 set_target_properties(salto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 
-add_subdirectory(web)  # the 3D view's assets (salto simulate --html), linked into salto_cli
-file(GLOB SALTO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
-add_executable(salto_cli ${SALTO_CLI_SOURCES})
+add_subdirectory(web)  # the 3D view's assets (salto simulate --html), linked into salto_app
+# the command line as a library (apps/app.hpp: BuildApp, RunApp), every apps/*.cpp but main():
+# the salto command and the command-line fuzzer (fuzz/) link the same parser
+file(GLOB SALTO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+list(REMOVE_ITEM SALTO_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp)
+add_library(salto_app STATIC ${SALTO_APP_SOURCES})
+target_include_directories(salto_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(salto_app PUBLIC salto::salto CLI11::CLI11
+                      PRIVATE salto_viewer nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(salto_cli apps/main.cpp)
 set_target_properties(salto_cli PROPERTIES OUTPUT_NAME salto RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps)
-target_link_libraries(salto_cli PRIVATE salto::salto CLI11::CLI11)
+target_link_libraries(salto_cli PRIVATE salto_app)
 
 install(TARGETS salto_cli RUNTIME DESTINATION bin)
 
@@ -53,6 +60,21 @@ if(SALTO_BUILD_BENCH)
   set_target_properties(salto_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_link_libraries(salto_bench PRIVATE salto::salto benchmark::benchmark)
   target_compile_definitions(salto_bench PRIVATE SALTO_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+  # salto against Simbody at equal final accuracy: the cross-engine tests' model builder
+  # (tests/simbody/, every .cpp there but the tests), compiled into the benchmark
+  find_package(Simbody QUIET)
+  if(Simbody_FOUND)
+    file(GLOB SALTO_SIMBODY_MODEL CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/simbody/*.cpp)
+    list(FILTER SALTO_SIMBODY_MODEL EXCLUDE REGEX "_test\\.cpp$")
+    add_executable(salto_simbody_bench bench/simbody_bench.cpp ${SALTO_SIMBODY_MODEL})
+    set_target_properties(salto_simbody_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+    target_include_directories(salto_simbody_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${Simbody_INCLUDE_DIR})
+    target_link_libraries(salto_simbody_bench PRIVATE salto::salto nlohmann_json::nlohmann_json ${Simbody_LIBRARIES})
+    target_compile_definitions(salto_simbody_bench PRIVATE SALTO_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  else()
+    message(WARNING "Simbody not found: bench/simbody_bench.cpp is not built")
+  endif()
 endif()
 
 option(SALTO_BUILD_PYTHON "Build the Python module (Debian's pybind11 and /usr/bin/python3)" ON)

@@ -9,7 +9,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_SMOKE_SECONDS ?= 20
 
-.PHONY: deps build demo test bench clean fuzz-build fuzz fuzz-smoke test-sanitize
+.PHONY: deps build demo test bench perf clean fuzz-build fuzz fuzz-smoke test-sanitize
 
 deps:
 	@bash scripts/install-deps.sh
@@ -30,12 +30,17 @@ test: build
 bench: build
 	$(BUILD)/bench/salto_bench
 
+# measures everything docs/performance.md shows and rewrites it with its figure (a few minutes)
+perf: build
+	/usr/bin/python3 scripts/performance.py --build $(BUILD)
+
 clean:
 	rm -rf $(BUILD)
 
 fuzz-build: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DSALTO_FUZZ=ON -DSALTO_BUILD_TESTS=OFF -DSALTO_BUILD_BENCH=OFF -DSALTO_BUILD_PYTHON=OFF
+	  -DSALTO_FUZZ=ON -DSALTO_BUILD_TESTS=OFF -DSALTO_BUILD_BENCH=OFF -DSALTO_BUILD_PYTHON=OFF \
+	  -DSALTO_BUILD_VIEWER=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target dive_file_fuzzer command_line_fuzzer
 
 # each fuzzer for FUZZ_SECONDS (default 10 minutes): make fuzz FUZZ_SECONDS=3600

@@ -31,6 +31,30 @@ void RegisterTop(CLI::App& app, std::vector<Command>* commands);
 void RegisterDesign(CLI::App& app, std::vector<Command>* commands);
 void RegisterScan(CLI::App& app, std::vector<Command>* commands);
 void RegisterReport(CLI::App& app, std::vector<Command>* commands);
+void RegisterBench(CLI::App& app, std::vector<Command>* commands);
+
+/// Adds --rtol (1e-15 .. 1e-2) and --integrator (a name of salto::Integrators(), listed in the
+/// help) to a command that simulates, with SimulateOptions' defaults (integrator_options.cpp).
+void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrator);
+
+/// A check that an option's value is a number in [lo, hi], e.g. "found '1e-20'; expected a
+/// number from 1e-15 to 0.01" (CLI::Range prints its bounds with %f: 1e-15 as 0.000000). NaN
+/// and infinities are rejected.
+CLI::Validator NumberIn(double lo, double hi);
+
+/// The same for a whole number in [lo, hi]: "found '2.5'; expected a whole number from 0 to
+/// 10000000".
+CLI::Validator WholeNumberIn(int lo, int hi);
+
+/// Reads `count` finite numbers separated by commas, e.g. "14.3,13.7,0.9"; spaces around a
+/// number are allowed. On failure returns an empty vector and sets *problem to what a user can
+/// act on, e.g. "needs 3 numbers J1,J2,J3 separated by commas; found 4 in '1,2,3,4'" (`names`
+/// is "J1,J2,J3").
+std::vector<double> ReadNumberList(const std::string& text, int count, const std::string& names,
+                                   std::string* problem);
+
+/// A check that an option's value is what ReadNumberList reads.
+CLI::Validator NumberList(int count, const std::string& names);
 
 /// Writes text to path atomically (a temporary file in the same folder, then a rename), so a
 /// failure never leaves a partial file. Throws BadInput when the file cannot be written.

@@ -98,38 +98,28 @@ Resolved Resolve(const BodyArgs& a) {
   std::vector<design::ShapeChange> moves;
   for (const std::string& m : a.moves) moves.push_back(ParseMove(m));
   Resolved r;
+  design::Technique base;
+  std::optional<Dive> dive;
   if (a.body == "one_arm_diver") {
     r.body = std::make_unique<BodyModel>(BodyModel::Build(OneArmDiver()));
-    r.technique = design::OneArmTechnique(a.move_time);
+    base = design::OneArmTechnique(a.move_time);
   } else if (a.body == "human") {
     r.body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
-    r.technique = design::HumanTechnique(a.move_time);
+    base = design::HumanTechnique(a.move_time);
   } else {
-    const Dive dive = io::LoadDiveFile(a.body);
+    dive.emplace(io::LoadDiveFile(a.body));
     if (moves.empty())
       throw BadInput(fmt::format(
           "--body {}: a body from a dive file needs its twist-starting move: give --move "
           "COORD:FROM_DEG:TO_DEG",
           a.body));
-    r.body = std::make_unique<BodyModel>(dive.body);
-    // the coordinates the moves do not name hold the file's take-off angles
-    std::vector<double> q(r.body->num_coordinates()), qdot(r.body->num_coordinates());
-    dive.motion.Evaluate(0, q.data(), qdot.data());
-    for (int i = 0; i < r.body->num_coordinates(); ++i) {
-      const std::string& name = r.body->coordinate(i).name;
-      bool named = false;
-      for (const auto& m : moves) named = named || m.coordinate == name;
-      if (!named && q[i] != 0) r.technique.changes.push_back({name, q[i], q[i]});
-    }
+    r.body = std::make_unique<BodyModel>(dive->body);
   }
-  // given moves replace a preset's technique; for a file they join the held coordinates
-  const bool preset = a.body == "one_arm_diver" || a.body == "human";
-  if (!moves.empty() && preset) r.technique.changes.clear();
-  r.technique.changes.insert(r.technique.changes.begin(), moves.begin(), moves.end());
-  r.technique.move_time = a.move_time;
-  r.technique.profile = a.profile == "quintic"  ? Profile::kQuintic
-                        : a.profile == "linear" ? Profile::kLinear
-                                                : Profile::kCosine;
+  const Profile profile = a.profile == "quintic"  ? Profile::kQuintic
+                          : a.profile == "linear" ? Profile::kLinear
+                                                  : Profile::kCosine;
+  r.technique = design::ComposeTechnique(*r.body, base, moves, dive ? &dive->motion : nullptr,
+                                         a.move_time, profile);
   const std::string why = r.technique.Check(*r.body);
   if (!why.empty()) throw BadInput("--move: " + why);
   r.description = fmt::format("{}; move {} in {} s ({})", a.body, DescribeTechnique(r.technique),
@@ -149,12 +139,11 @@ design::DesignOptions OptionsOf(const BodyArgs& a) {
 // No dive exists (or the request is out of range): exit 2 with the reason; a solve that did
 // not converge is a failure to compute (exit 1).
 int Report(const design::DesignError& e) {
-  using Kind = design::DesignError::Kind;
-  if (e.kind() == Kind::kNoConvergence) {
-    std::cerr << "salto: the design did not converge: " << e.what() << "\n";
+  if (e.kind() == design::DesignError::Kind::kNoConvergence) {
+    std::cerr << "salto: " << design::Describe(e) << "\n";
     return kFailure;
   }
-  throw BadInput(std::string(e.kind() == Kind::kBadRequest ? "" : "no such dive: ") + e.what());
+  throw BadInput(design::Describe(e));
 }
 
 struct DesignArgs {

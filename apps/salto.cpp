@@ -1,26 +1,32 @@
-// The salto command: a thin front on the library, one file per group of subcommands. Exit
-// status 0 on success, 2 for bad input (files, options), 1 when a valid input cannot be
-// computed. Outputs are written whole or not at all.
+// The salto command's parser and run (apps/app.hpp): a thin front on the library, one file per
+// group of subcommands. Exit status 0 on success, 2 for bad input (files, options), 1 when a
+// valid input cannot be computed. Outputs are written whole or not at all.
 #include <iostream>
 
-#include "command.hpp"
+#include "app.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
 
-namespace {
+namespace salto::cli {
 
-int Main(int argc, char** argv) {
-  using namespace salto::cli;
-  CLI::App app{"salto: twisting somersaults of shape-changing bodies (docs/cli.md)", "salto"};
+void BuildApp(CLI::App& app, std::vector<Command>* registered) {
+  app.name("salto");
+  app.description("salto: twisting somersaults of shape-changing bodies (docs/cli.md)");
   app.require_subcommand(1);
   app.set_version_flag("--version", "salto 0.1.0");
-  std::vector<Command> commands;
+  std::vector<Command>& commands = *registered;
   RegisterSimulate(app, &commands);
   RegisterTop(app, &commands);
   RegisterDesign(app, &commands);
   RegisterScan(app, &commands);
   RegisterReport(app, &commands);
+  RegisterBench(app, &commands);
+}
 
+int RunApp(int argc, char** argv) {
+  CLI::App app;
+  std::vector<Command> commands;
+  BuildApp(app, &commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -53,6 +59,4 @@ int Main(int argc, char** argv) {
   return kBadInput;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) { return Main(argc, argv); }
+}  // namespace salto::cli

@@ -22,8 +22,7 @@ struct SimulateArgs {
 int RunSimulate(const SimulateArgs& a) {
   SimulateOptions o;
   o.rtol = a.rtol;
-  o.integrator =
-      a.integrator == "cash_karp54" ? Integrator::kCashKarp54 : Integrator::kRungeKuttaFehlberg78;
+  o.integrator = IntegratorNamed(a.integrator).value();  // the option checked the name
   // a CSV needs rows: without --samples it gets 201
   o.samples = a.samples >= 0 ? a.samples : (a.csv.empty() ? 0 : 201);
   std::string why;
@@ -76,12 +75,8 @@ void RegisterSimulate(CLI::App& app, std::vector<Command>* commands) {
           ? "write the 3D view (one self-contained HTML page) to this file"
           : "write the 3D view: not available in this build (no npm; docs/viewer.md)");
   simulate->add_option("--samples", sim->samples, "number of evenly spaced samples, ends included")
-      ->check(CLI::Range(0, 10'000'000));
-  simulate
-      ->add_option("--rtol", sim->rtol, "local error tolerance of the integrator (1e-15 .. 1e-2)")
-      ->check(CLI::Range(1e-15, 1e-2));
-  simulate->add_option("--integrator", sim->integrator, "rkf78 (default) or cash_karp54")
-      ->check(CLI::IsMember({"rkf78", "cash_karp54"}));
+      ->check(WholeNumberIn(0, 10'000'000));
+  AddIntegratorOptions(simulate, &sim->rtol, &sim->integrator);
   simulate->add_flag("--quiet,-q", sim->quiet, "print nothing on success");
   commands->push_back({simulate, [sim] { return RunSimulate(*sim); }});
 

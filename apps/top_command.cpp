@@ -5,6 +5,8 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "salto/theory/euler_top.hpp"
@@ -12,36 +14,49 @@
 namespace salto::cli {
 namespace {
 
+// Bounds of salto top's inputs, like the dive-file loader's 1e9 (docs/cli.md): with them the
+// energy L.J^-1 L / 2 <= 1.5e27 J, l^2 and every product of the closed forms stay finite and
+// normal (the messages below spell them out). Before, `--momentum 0,1e308,1e308` overflowed to a
+// null energy with exit status 0.
+constexpr double kMaxMoment = 1e9;     // kg m^2, the largest principal moment
+constexpr double kMinMoment = 1e-9;    // kg m^2, the smallest
+constexpr double kMaxMomentum = 1e9;   // kg m^2/s, the largest |L_i|
+constexpr double kMinMomentum = 1e-9;  // kg m^2/s, the smallest |L| but 0
+
 struct TopArgs {
-  std::vector<double> inertia, momentum;
+  std::string inertia, momentum;  // J1,J2,J3 and Lx,Ly,Lz, checked by NumberList
   bool json = false;
 };
 
-const char* FamilyName(theory::EulerTopOrbit::Family f) {
-  using F = theory::EulerTopOrbit::Family;
-  switch (f) {
-    case F::kAroundSmallest:
-      return "around_smallest";
-    case F::kAroundLargest:
-      return "around_largest";
-    case F::kSeparatrix:
-      return "separatrix";
-    case F::kSpherical:
-      return "spherical";
-    case F::kAtRest:
-      break;
-  }
-  return "at_rest";
+// The three numbers of a checked option (NumberList let them through).
+Eigen::Vector3d Three(const std::string& option, const std::string& text,
+                      const std::string& names) {
+  std::string problem;
+  const std::vector<double> v = ReadNumberList(text, 3, names, &problem);
+  if (v.size() != 3) throw BadInput(option + ": " + problem);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 int RunTop(const TopArgs& a) {
-  for (double j : a.inertia)
-    if (!std::isfinite(j) || !(j > 0))
+  const Eigen::Vector3d J = Three("--inertia", a.inertia, "J1,J2,J3");
+  const Eigen::Vector3d L = Three("--momentum", a.momentum, "Lx,Ly,Lz");
+  for (double j : J)
+    if (!(j > 0))
       throw BadInput(
           fmt::format("--inertia: found {}; principal moments must be positive (kg m^2)", j));
-  for (double x : a.momentum)
-    if (!std::isfinite(x)) throw BadInput("--momentum: components must be finite (kg m^2/s)");
-  const Eigen::Vector3d J(a.inertia[0], a.inertia[1], a.inertia[2]);
+  for (double j : J)
+    if (j < kMinMoment || j > kMaxMoment)
+      throw BadInput(
+          fmt::format("--inertia: found {}; principal moments must be from 1e-9 to 1e9 kg m^2", j));
+  for (double x : L)
+    if (std::abs(x) > kMaxMomentum)
+      throw BadInput(fmt::format(
+          "--momentum: found {}; components must be at most 1e9 kg m^2/s in magnitude", x));
+  // |L| without underflow: (1e-300, 0, 0) has a length, and (1e-9, 0, 0) exactly 1e-9
+  const double scale = L.cwiseAbs().maxCoeff();
+  if (const double l = scale > 0 ? scale * (L / scale).norm() : 0; l > 0 && l < kMinMomentum)
+    throw BadInput(
+        fmt::format("--momentum: |L| = {} kg m^2/s; it must be 0 or at least 1e-9 kg m^2/s", l));
   const double slack = 1e-9 * J.sum();
   for (int i = 0; i < 3; ++i)
     if (J[(i + 1) % 3] + J[(i + 2) % 3] < J[i] - slack)
@@ -49,7 +64,6 @@ int RunTop(const TopArgs& a) {
           fmt::format("--inertia: {}, {}, {} break the triangle inequality ({} + {} < {}): no "
                       "rigid body has them",
                       J[0], J[1], J[2], J[(i + 1) % 3], J[(i + 2) % 3], J[i]));
-  const Eigen::Vector3d L(a.momentum[0], a.momentum[1], a.momentum[2]);
   const theory::EulerTopOrbit o = theory::SolveEulerTop(J, L);
   if (a.json) {
     // non-finite values (a separatrix has no period) become null
@@ -61,7 +75,7 @@ int RunTop(const TopArgs& a) {
                           {"solid_angle", num(o.solid_angle)},
                           {"rotation", num(o.rotation)},
                           {"rotation_number", num(o.rotation_number)},
-                          {"family", FamilyName(o.family)},
+                          {"family", theory::FamilyName(o.family)},
                           {"axis", o.axis},
                           {"steady", o.steady},
                           {"momentum", num(o.l)}};
@@ -76,7 +90,7 @@ int RunTop(const TopArgs& a) {
       "  solid angle      {:.15g} sr (relative to the equator)\n"
       "  rotation         {:.15g} rad about l per period\n"
       "  rotation number  {:.15g}\n",
-      J[0], J[1], J[2], o.l, FamilyName(o.family),
+      J[0], J[1], J[2], o.l, theory::FamilyName(o.family),
       o.axis >= 0 ? fmt::format(" (encircles body axis {})", "xyz"[o.axis]) : std::string(),
       o.energy, o.period, o.solid_angle, o.rotation, o.rotation_number);
   return kSuccess;
@@ -89,13 +103,14 @@ void RegisterTop(CLI::App& app, std::vector<Command>* commands) {
   CLI::App* top = app.add_subcommand(
       "top", "the rigid Euler top in closed form: period, solid angle, rotation");
   top->add_option("--inertia", args->inertia,
-                  "principal moments J1,J2,J3 along body x, y, z (kg m^2)")
-      ->delimiter(',')
-      ->expected(3)
+                  "principal moments J1,J2,J3 along body x, y, z (kg m^2, 1e-9 .. 1e9)")
+      ->type_name("J1,J2,J3")
+      ->check(NumberList(3, "J1,J2,J3"))
       ->required();
-  top->add_option("--momentum", args->momentum, "L_B at t = 0: Lx,Ly,Lz (kg m^2/s)")
-      ->delimiter(',')
-      ->expected(3)
+  top->add_option("--momentum", args->momentum,
+                  "L_B at t = 0: Lx,Ly,Lz (kg m^2/s, each at most 1e9, |L| 0 or at least 1e-9)")
+      ->type_name("Lx,Ly,Lz")
+      ->check(NumberList(3, "Lx,Ly,Lz"))
       ->required();
   top->add_flag("--json", args->json,
                 "print JSON (keys energy, period, solid_angle, rotation, rotation_number)");

@@ -10,6 +10,7 @@ endif()
 set(SALTO_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer -g)
 target_compile_options(salto PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
+target_compile_options(salto_app PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
 
 # the CSV files the seeds name, gathered in one folder that ParseDive resolves them against
 file(GLOB SALTO_FUZZ_CSV CONFIGURE_DEPENDS
@@ -28,7 +29,6 @@ salto_fuzzer(dive_file_fuzzer)
 target_compile_definitions(dive_file_fuzzer PRIVATE
   SALTO_FUZZ_CSV_DIR="${CMAKE_CURRENT_BINARY_DIR}/csv")
 
-# the salto command's options, rebuilt the way apps/*_command.cpp define them (see
-# command_line_fuzzer.cpp: until the command exposes its parser)
+# the salto command's own parser: salto_app (apps/app.hpp), instrumented like the library
 salto_fuzzer(command_line_fuzzer)
-target_link_libraries(command_line_fuzzer PRIVATE CLI11::CLI11)
+target_link_libraries(command_line_fuzzer PRIVATE salto_app nlohmann_json::nlohmann_json)

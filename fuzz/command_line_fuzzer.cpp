@@ -1,28 +1,31 @@
 // libFuzzer target: the argument parsing of the salto command (docs/robustness.md).
 //
-// The input is split at newlines and NUL bytes into argv. apps/ does not expose its CLI::App
-// yet, so this target builds one with the same subcommands, options, types, delimiters,
-// counts and range checks as apps/simulate_command.cpp and apps/top_command.cpp (keep them
-// in step; the refactor asked for in docs/robustness.md removes this duplication). Parsing may
-// only succeed or throw a CLI::ParseError, and what it lets through must satisfy what the
-// commands then rely on: an --rtol and --samples in range, exactly three finite-or-rejected
-// numbers for --inertia and --momentum. The parsed `top` values are then fed to the closed
-// forms, as `salto top` does: theory::SolveEulerTop may only return or throw
-// std::invalid_argument.
+// The input is split at newlines and NUL bytes into argv, and parsed by the command's own
+// parser: salto::cli::BuildApp (apps/app.hpp) on a fresh CLI::App per input, the very code the
+// salto executable runs. Parsing may only succeed or throw a CLI::ParseError (--help and
+// --version included). What it lets through must be what the commands then rely on: exactly one
+// subcommand, and the checked numbers (--rtol, --samples) in their ranges. The commands are not
+// run, as they read and write files, except `top`, which reads and writes none: it may only
+// print finite closed forms or throw BadInput (any other exception, a NaN or infinite energy, a
+// crash or a sanitizer report is a bug).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app.hpp"
 #include "salto/simulate.hpp"
-#include "salto/theory/euler_top.hpp"
 
 namespace {
+
+using salto::cli::Command;
 
 [[noreturn]] void Bug(const char* what, const std::string& detail) {
   std::fprintf(stderr, "command_line_fuzzer: %s\n%s\n", what, detail.c_str());
@@ -45,34 +48,72 @@ std::vector<std::string> SplitArguments(const uint8_t* data, size_t size) {
   return args;
 }
 
-struct Parsed {
-  std::string file, json, csv, integrator = "rkf78";
-  int samples = -1;
-  double rtol = salto::SimulateOptions().rtol;
-  bool quiet = false;
-  std::vector<double> inertia, momentum;
-  bool top_json = false;
-  std::string expand_file;
+// A checked number of a subcommand and the range its check guarantees.
+struct Ranged {
+  const char* subcommand;
+  const char* option;
+  double lo, hi;
+  bool whole;  // an int option
+};
+constexpr Ranged kRanged[] = {
+    {"simulate", "--rtol", 1e-15, 1e-2, false},
+    {"simulate", "--samples", 0, 10'000'000, true},
+    {"report", "--rtol", 1e-15, 1e-2, false},
+    {"report", "--samples", 50, 10'000'000, true},
 };
 
-void Define(CLI::App& app, Parsed* p) {
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "salto 0.1.0");
-  CLI::App* simulate = app.add_subcommand("simulate", "simulate a dive file");
-  simulate->add_option("FILE", p->file, "dive file")->required();
-  simulate->add_option("--json", p->json, "JSON output");
-  simulate->add_option("--csv", p->csv, "CSV output");
-  simulate->add_option("--samples", p->samples, "samples")->check(CLI::Range(0, 10'000'000));
-  simulate->add_option("--rtol", p->rtol, "tolerance")->check(CLI::Range(1e-15, 1e-2));
-  simulate->add_option("--integrator", p->integrator, "integrator")
-      ->check(CLI::IsMember({"rkf78", "cash_karp54"}));
-  simulate->add_flag("--quiet,-q", p->quiet, "quiet");
-  CLI::App* expand = app.add_subcommand("expand", "canonical YAML");
-  expand->add_option("FILE", p->expand_file, "dive file")->required();
-  CLI::App* top = app.add_subcommand("top", "the rigid Euler top");
-  top->add_option("--inertia", p->inertia, "J1,J2,J3")->delimiter(',')->expected(3)->required();
-  top->add_option("--momentum", p->momentum, "Lx,Ly,Lz")->delimiter(',')->expected(3)->required();
-  top->add_flag("--json", p->top_json, "JSON");
+// After a parse that succeeded: every given ranged option is in its range.
+void CheckRanges(CLI::App& app, const std::string& line) {
+  for (const Ranged& r : kRanged) {
+    CLI::App* sub = app.get_subcommand(r.subcommand);
+    CLI::Option* opt = sub->get_option_no_throw(r.option);
+    if (!opt) Bug("an option of the table is gone from apps/ (update kRanged)", r.option);
+    if (!*sub || opt->count() == 0) continue;
+    const double x = r.whole ? opt->as<int>() : opt->as<double>();
+    if (!(x >= r.lo && x <= r.hi)) Bug("a checked option is out of range after parsing", line);
+  }
+  CLI::App* simulate = app.get_subcommand("simulate");
+  if (*simulate) {
+    // what Simulate checks once more (SimulateOptions::IsValid)
+    salto::SimulateOptions o;
+    if (simulate->count("--rtol")) o.rtol = simulate->get_option("--rtol")->as<double>();
+    if (simulate->count("--samples")) o.samples = simulate->get_option("--samples")->as<int>();
+    std::string why;
+    if (!o.IsValid(&why)) Bug("--rtol or --samples invalid after parsing", line + why);
+  }
+}
+
+// Runs `salto top` with its output captured: BadInput or finite closed forms.
+void CheckTop(const Command& top, const std::string& line) {
+  std::ostringstream out;
+  std::streambuf* const cout = std::cout.rdbuf(out.rdbuf());
+  int status = -1;
+  try {
+    status = top.run();
+  } catch (const salto::cli::BadInput&) {
+    std::cout.rdbuf(cout);
+    return;
+  } catch (const std::exception& e) {
+    std::cout.rdbuf(cout);
+    Bug("salto top threw other than BadInput", line + e.what());
+  }
+  std::cout.rdbuf(cout);
+  const std::string text = out.str();
+  if (status != salto::cli::kSuccess) Bug("salto top failed without BadInput", line);
+  if (top.app->count("--json")) {
+    const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+    const auto number = [&](const char* key) {
+      return doc.is_object() && doc.contains(key) && doc.at(key).is_number();
+    };
+    if (!number("energy") || !number("momentum"))
+      Bug("salto top printed a null or missing energy or momentum", line + "\n" + text);
+  } else {
+    const size_t at = text.find("  energy");
+    if (at == std::string::npos) Bug("salto top printed no energy", line + "\n" + text);
+    const std::string energy = text.substr(at, text.find('\n', at) - at);
+    if (energy.find("nan") != std::string::npos || energy.find("inf") != std::string::npos)
+      Bug("salto top printed a non-finite energy", line + "\n" + text);
+  }
 }
 
 }  // namespace
@@ -83,41 +124,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-
-  CLI::App app{"salto", "salto"};
-  Parsed p;
-  Define(app, &p);
-  try {
-    app.parse(static_cast<int>(args.size()), argv.data());
-  } catch (const CLI::ParseError&) {
-    return 0;  // includes --help and --version
-  }
   const std::string line = [&] {
     std::string s;
     for (const std::string& a : args) s += "[" + a + "] ";
     return s;
   }();
-  if (app.got_subcommand("simulate")) {
-    // what Simulate's options then check once more (SimulateOptions::IsValid)
-    salto::SimulateOptions o;
-    o.rtol = p.rtol;
-    o.samples = p.samples >= 0 ? p.samples : 0;
-    std::string why;
-    if (!(p.rtol >= 1e-15 && p.rtol <= 1e-2) || !o.IsValid(&why))
-      Bug("--rtol or --samples out of range after parsing", line + why);
-    if (p.samples < -1 || p.samples > 10'000'000) Bug("--samples out of range", line);
+
+  CLI::App app;
+  std::vector<Command> commands;
+  salto::cli::BuildApp(app, &commands);
+  try {
+    app.parse(static_cast<int>(args.size()), argv.data());
+  } catch (const CLI::ParseError&) {
+    return 0;  // includes --help and --version
+  } catch (const std::exception& e) {
+    Bug("parsing threw other than CLI::ParseError", line + e.what());
   }
-  if (app.got_subcommand("top")) {
-    if (p.inertia.size() != 3 || p.momentum.size() != 3)
-      Bug("--inertia or --momentum parsed to other than 3 numbers", line);
-    const Eigen::Vector3d J(p.inertia[0], p.inertia[1], p.inertia[2]);
-    const Eigen::Vector3d L(p.momentum[0], p.momentum[1], p.momentum[2]);
-    try {
-      const salto::theory::EulerTopOrbit o = salto::theory::SolveEulerTop(J, L);
-      if (std::isnan(o.energy) && J.allFinite() && L.allFinite() && (J.array() > 0).all())
-        Bug("the energy of a valid top is NaN", line);
-    } catch (const std::invalid_argument&) {
+  const Command* chosen = nullptr;
+  for (const Command& c : commands)
+    if (*c.app) {
+      if (chosen) Bug("two subcommands chosen", line);
+      chosen = &c;
     }
-  }
+  if (!chosen) Bug("a parse without a subcommand", line);
+  CheckRanges(app, line);
+  if (chosen->app->get_name() == "top") CheckTop(*chosen, line);
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "detail/cubic_spline.hpp"
 
@@ -25,6 +26,24 @@ void ProfileShape(Profile p, double s, double* f, double* df) {
   }
   *f = s;
   *df = 1;
+}
+
+// Two times within the stop tolerance of each other are one time (Motion::kStopTolerance).
+bool Same(double a, double b) {
+  return std::abs(a - b) <= Motion::kStopTolerance * std::max(std::abs(a), std::abs(b));
+}
+
+// a is before b by more than the stop tolerance.
+bool Before(double a, double b) { return a < b && !Same(a, b); }
+
+// Sorts `times` and keeps the first of every group of the same time, none the same as t0 or t1.
+std::vector<double> MergedStops(std::vector<double> times, double t0, double t1) {
+  std::sort(times.begin(), times.end());
+  std::vector<double> kept;
+  for (double t : times)
+    if (Before(t0, t) && Before(t, t1) && (kept.empty() || Before(kept.back(), t)))
+      kept.push_back(t);
+  return kept;
 }
 
 std::string Num(double x) {
@@ -82,7 +101,9 @@ Motion Motion::Build(const BodyModel& model, const std::vector<CoordinateMotionS
         if (!std::isfinite(m.duration) || !(m.duration > 0))
           throw MotionError(e, k, "duration",
                             "move duration is " + Num(m.duration) + " s; it must be positive");
-        if (m.at < free_from)
+        // moves may meet within the stop tolerance: a move at 0.1 s lasting 0.2 s ends at
+        // 0.30000000000000004 s, and the next may start at 0.3 s
+        if (Before(m.at, free_from))
           throw MotionError(e, k, "at",
                             "move starts at " + Num(m.at) +
                                 " s, before the previous move ends at " + Num(free_from) +
@@ -99,9 +120,15 @@ Motion Motion::Build(const BodyModel& model, const std::vector<CoordinateMotionS
 }
 
 void Motion::EvaluateTrack(const Track& track, double t, Side side, double* q, double* qdot) {
+  // a corner within the stop tolerance of t is at t, as Breakpoints merges them: the one-sided
+  // limits are those of the merged stop
   if (track.spline) {
-    const bool inside = (side == Side::kRight && t == track.spline->t_front()) ||
-                        (side == Side::kLeft && t == track.spline->t_back());
+    const double front = track.spline->t_front(), back = track.spline->t_back();
+    if (Same(t, front))
+      t = front;
+    else if (Same(t, back))
+      t = back;
+    const bool inside = (side == Side::kRight && t == front) || (side == Side::kLeft && t == back);
     track.spline->Evaluate(t, inside, q, qdot);
     return;
   }
@@ -109,15 +136,16 @@ void Motion::EvaluateTrack(const Track& track, double t, Side side, double* q, d
   for (size_t k = 0; k < track.moves.size(); ++k) {
     const Move& m = track.moves[k];
     const double end = m.at + m.duration;
-    const bool before = side == Side::kRight ? t < m.at : t <= m.at;
+    const bool at_start = Same(t, m.at), at_end = Same(t, end);
+    const bool before = side == Side::kRight ? t < m.at && !at_start : t < m.at || at_start;
     if (before) break;
-    const bool after = side == Side::kRight ? t >= end : t > end;
+    const bool after = side == Side::kRight ? t > end || at_end : t > end && !at_end;
     if (after) {
       angle = m.to;
       continue;
     }
     double f, df;
-    ProfileShape(m.profile, (t - m.at) / m.duration, &f, &df);
+    ProfileShape(m.profile, std::clamp((t - m.at) / m.duration, 0.0, 1.0), &f, &df);
     const double span = m.to - track.move_start_angle[k];
     *q = track.move_start_angle[k] + span * f;
     *qdot = span * df / m.duration;
@@ -134,10 +162,13 @@ void Motion::Evaluate(double t, double* q, double* qdot, Side side) const {
 
 bool Motion::MovesDuring(int i, double t0, double t1) const {
   const Track& track = per_coordinate_[i];
-  if (track.spline) return track.spline->t_front() < t1 && track.spline->t_back() > t0;
+  // by more than the stop tolerance, as Evaluate sees it
+  if (track.spline)
+    return Before(track.spline->t_front(), t1) && Before(t0, track.spline->t_back());
   for (size_t k = 0; k < track.moves.size(); ++k) {
     const Move& m = track.moves[k];
-    if (m.at < t1 && m.at + m.duration > t0 && m.to != track.move_start_angle[k]) return true;
+    if (Before(m.at, t1) && Before(t0, m.at + m.duration) && m.to != track.move_start_angle[k])
+      return true;
   }
   return false;
 }
@@ -148,9 +179,7 @@ std::vector<double> Motion::Knots(double t0, double t1) const {
     if (per_coordinate_[i].spline)
       for (double t : specs_[spec_of_[i]].samples.t)
         if (t > t0 && t < t1) times.push_back(t);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  return times;
+  return MergedStops(std::move(times), t0, t1);
 }
 
 std::vector<double> Motion::Breakpoints(double t0, double t1) const {
@@ -168,9 +197,7 @@ std::vector<double> Motion::Breakpoints(double t0, double t1) const {
       add(m.at + m.duration);
     }
   }
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  return times;
+  return MergedStops(std::move(times), t0, t1);
 }
 
 }  // namespace salto

@@ -367,6 +367,66 @@ TEST(Cli, BadOptionValuesExitTwoAndWriteNothing) {
   std::filesystem::remove_all(dir);
 }
 
+// The messages of bad option values name the option, what was found and what is expected, with
+// the bounds as a user writes them (CLI11's own range check printed 1e-15 as 0.000000).
+TEST(Cli, BadOptionValuesGetMessagesAUserCanActOn) {
+  const std::string sim = "simulate " + kValid + " ";
+  const std::string report = "report " + kValid + " ";
+  const std::pair<std::string, std::string> cases[] = {
+      {sim + "--rtol 1e-20", "--rtol: found '1e-20'; expected a number from 1e-15 to 0.01"},
+      {sim + "--rtol nan", "--rtol: found 'nan'; expected a number from 1e-15 to 0.01"},
+      {sim + "--samples 2.5", "--samples: found '2.5'; expected a whole number from 0 to 10000000"},
+      {sim + "--samples 99999999999999999999",
+       "--samples: found '99999999999999999999'; expected a whole number from 0 to 10000000"},
+      {report + "--samples 10",
+       "--samples: found '10'; expected a whole number from 50 to 10000000"},
+      {report + "--rtol 1", "--rtol: found '1'; expected a number from 1e-15 to 0.01"},
+      {"top --inertia ,, --momentum 0,1,0",
+       "--inertia: needs 3 numbers J1,J2,J3 separated by commas; number 1 of ',,' is missing"},
+      {"top --inertia 1,2,3,4 --momentum 0,1,0",
+       "--inertia: needs 3 numbers J1,J2,J3 separated by commas; found 4 in '1,2,3,4'"},
+      {"top --inertia 1,2,2 --momentum 0,x,0",
+       "--momentum: needs 3 numbers Lx,Ly,Lz separated by commas; 'x' in '0,x,0' is not a "
+       "number"},
+      {"top --inertia 1e400,2,2 --momentum 0,1,0",
+       "--inertia: needs 3 numbers J1,J2,J3 separated by commas; '1e400' in '1e400,2,2' is not "
+       "finite"},
+      // products that overflowed: the energy came out null with exit status 0
+      {"top --inertia 1,2,2 --momentum 0,1e308,1e308",
+       "--momentum: found 1e+308; components must be at most 1e9 kg m^2/s in magnitude"},
+      {"top --inertia 1e-310,1,1 --momentum 1,1,1",
+       "--inertia: found 1e-310; principal moments must be from 1e-9 to 1e9 kg m^2"},
+      {"top --inertia 2e9,2e9,2e9 --momentum 1,1,1",
+       "--inertia: found 2000000000; principal moments must be from 1e-9 to 1e9 kg m^2"},
+      {"top --inertia 1,2,2 --momentum 1e-300,0,0",
+       "--momentum: |L| = 1e-300 kg m^2/s; it must be 0 or at least 1e-9 kg m^2/s"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = RunCommand(Salto(args));
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "salto: " + message) << args;
+    EXPECT_EQ(r.err.find("0.000000"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+// The bounds of `salto top` themselves are accepted, and give finite closed forms.
+TEST(Cli, TopAcceptsItsBounds) {
+  for (const std::string args : {"top --inertia 1e-9,1e9,1e9 --momentum 1e9,1e9,-1e9 --json",
+                                 "top --inertia 1e-9,1.5e-9,2e-9 --momentum 1e9,1e9,1e9 --json",
+                                 "top --inertia 1,2,2 --momentum 1e-9,0,0 --json",
+                                 "top --inertia 1e9,1e9,1e-9 --momentum 0,1e-9,0 --json",
+                                 "top --inertia 1,2,2 --momentum -1,2,0.5 --json"}) {
+    const auto r = RunCommand(Salto(args));
+    ASSERT_EQ(r.status, 0) << args << "\n" << r.err;
+    const auto doc = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(doc["energy"].is_number()) << args << "\n" << r.out;
+    EXPECT_GT(doc["energy"].get<double>(), 0) << args;
+    EXPECT_TRUE(std::isfinite(doc["energy"].get<double>())) << args;
+    EXPECT_TRUE(doc["momentum"].is_number()) << args;
+  }
+}
+
 // docs/cli.md: "nothing written". The command stages every output before renaming any, so a
 // good --json next to an unwritable --csv leaves no JSON behind.
 TEST(Cli, AnUnwritableSecondOutputLeavesNoFirstOutput) {

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <random>
 
+#include "salto/simulate.hpp"
+
 namespace salto {
 namespace {
 
@@ -183,6 +185,113 @@ TEST(Motion, MeasuredAnglesConvergeAtFourthOrder) {
   const double order = std::log2(error(20) / error(40));
   EXPECT_GT(order, 3.7);
   EXPECT_LT(order, 4.5);
+}
+
+// The shortest gap between consecutive times of {t0, stops..., t1}.
+double ShortestGap(double t0, const std::vector<double>& stops, double t1) {
+  double gap = INFINITY, last = t0;
+  for (double t : stops) {
+    gap = std::min(gap, t - last);
+    last = t;
+  }
+  return std::min(gap, t1 - last);
+}
+
+// Decimal times are not exact in binary; stops a few ulps apart are one stop. 1e-12 s is far
+// above the merge tolerance (8 ulps, 1.8e-15 s near 1 s) and far below any real stage.
+constexpr double kShortestStage = 1e-12;
+
+TEST(Motion, StopsAFewUlpsApartAreOne) {
+  ASSERT_NE(0.1 + 0.2, 0.3);    // 0.30000000000000004
+  ASSERT_LT(0.3 + 0.58, 0.88);  // 0.8799999999999999
+  const BodyModel body = TwoSegments();
+  // a ends one ulp before a flight of 0.88 s; b's first move ends one ulp after 0.3 s, where a
+  // and b's second move start (moves of one coordinate may meet within the tolerance)
+  const Motion m = Motion::Build(
+      body,
+      {Moves("a", 0, {{0.3, 0.58, 1.0}}),
+       Moves("b", 0, {{0.1, 0.2, 0.5, Profile::kLinear}, {0.3, 0.2, 0.0, Profile::kLinear}})});
+  const std::vector<double> stops = m.Breakpoints(0, 0.88);
+  EXPECT_EQ(stops, (std::vector<double>{0.1, 0.3, 0.5}));
+  EXPECT_GT(ShortestGap(0, stops, 0.88), kShortestStage);
+  // within one stage nothing is merged away, and the ends are never stops
+  EXPECT_EQ(m.Breakpoints(0.1, 0.5), (std::vector<double>{0.3}));
+  EXPECT_EQ(m.Breakpoints(0.3, 0.5), (std::vector<double>{}));
+  EXPECT_EQ(m.Breakpoints(0.3000000001, 0.88), (std::vector<double>{0.5}));
+  // b is continuous where its moves meet, and the one-sided rates at the merged stop are those
+  // of the moves before and after it, whichever of the two times is asked
+  for (double t : {0.3, 0.1 + 0.2}) {
+    double q_left[2], v_left[2], q_right[2], v_right[2];
+    m.Evaluate(t, q_left, v_left, Motion::Side::kLeft);
+    m.Evaluate(t, q_right, v_right, Motion::Side::kRight);
+    EXPECT_NEAR(q_left[1], 0.5, 1e-15) << t;
+    EXPECT_NEAR(q_right[1], 0.5, 1e-15) << t;
+    EXPECT_NEAR(v_left[1], 2.5, 1e-14) << t;
+    EXPECT_NEAR(v_right[1], -2.5, 1e-14) << t;
+  }
+  // a move that ends one ulp into an interval does not move during it
+  const Motion first = Motion::Build(body, {Moves("b", 0, {{0.1, 0.2, 0.5, Profile::kLinear}})});
+  EXPECT_TRUE(first.MovesDuring(1, 0.0, 0.3));
+  EXPECT_FALSE(first.MovesDuring(1, 0.3, 0.5));
+  double q[2], v[2];
+  first.Evaluate(0.3, q, v, Motion::Side::kRight);
+  EXPECT_EQ(q[1], 0.5);
+  EXPECT_EQ(v[1], 0.0);
+  // moves a little more than the tolerance apart still overlap
+  EXPECT_THROW(Motion::Build(body, {Moves("b", 0, {{0.1, 0.2, 0.5}, {0.3 - 1e-14, 0.2, 0.0}})}),
+               MotionError);
+}
+
+TEST(Motion, KnotsAFewUlpsFromTheEndsAreNotKnots) {
+  const BodyModel body = TwoSegments();
+  CoordinateMotionSpec s;
+  s.coordinate = "b";
+  s.sampled = true;
+  double t = 0;
+  for (int i = 0; i <= 10; ++i, t += 0.1) {  // 0.30000000000000004, ..., 0.9999999999999999
+    s.samples.t.push_back(t);
+    s.samples.angle.push_back(std::sin(t));
+  }
+  ASSERT_NE(s.samples.t[3], 0.3);
+  ASSERT_NE(s.samples.t[10], 1.0);
+  const Motion m = Motion::Build(body, {s});
+  EXPECT_EQ(m.Breakpoints(0, 1.0), (std::vector<double>{}));  // the table ends at 1 - 1 ulp
+  const std::vector<double> knots = m.Knots(0.3, 0.7);
+  EXPECT_EQ(knots, (std::vector<double>{s.samples.t[4], s.samples.t[5], s.samples.t[6]}));
+  EXPECT_GT(ShortestGap(0.3, knots, 0.7), kShortestStage);
+  EXPECT_GT(ShortestGap(0, m.Knots(0, 1.0), 1.0), kShortestStage);
+}
+
+// The same dive with the decimal times nudged so that they meet exactly: the merged stops give
+// the same stages, and the same result to rounding.
+TEST(Motion, MergedStopsLeaveTheSimulationUnchanged) {
+  constexpr double kSameResult = 1e-12;  // the dives differ by one-ulp shifts of move times
+  auto dive = [](double a_at, double b_second_at) {
+    BodyModel body = TwoSegments();
+    Motion motion = Motion::Build(
+        body,
+        {Moves("a", 0, {{a_at, 0.58, 1.2}}),
+         Moves("b", 0,
+               {{0.1, 0.2, 0.5, Profile::kLinear}, {b_second_at, 0.2, -0.3, Profile::kLinear}})});
+    return Dive{"decimal", std::move(body), std::move(motion), Eigen::Vector3d(2, 40, 5), 0.88};
+  };
+  ASSERT_EQ(0.88 - 0.58 + 0.58, 0.88);
+  const SimulationResult decimal = Simulate(dive(0.3, 0.3));
+  const SimulationResult exact = Simulate(dive(0.88 - 0.58, 0.1 + 0.2));
+  ASSERT_EQ(decimal.intervals.size(), 4u);
+  ASSERT_EQ(exact.intervals.size(), 4u);
+  for (size_t k = 0; k < decimal.intervals.size(); ++k) {
+    const IntervalSummary &a = decimal.intervals[k], &b = exact.intervals[k];
+    EXPECT_GT(a.end - a.start, kShortestStage) << k;
+    EXPECT_NEAR(a.end, b.end, kSameResult) << k;
+    EXPECT_EQ(a.moving, b.moving) << k;
+    EXPECT_NEAR(a.mean_energy, b.mean_energy, kSameResult * std::abs(b.mean_energy)) << k;
+  }
+  EXPECT_EQ(decimal.intervals.back().end, 0.88);
+  EXPECT_NEAR((decimal.L_B - exact.L_B).norm(), 0, kSameResult * exact.L_B.norm());
+  EXPECT_NEAR(decimal.q_WB.angularDistance(exact.q_WB), 0, kSameResult);
+  EXPECT_NEAR(decimal.angles.twist, exact.angles.twist, kSameResult);
+  EXPECT_NEAR(decimal.angles.somersault, exact.angles.somersault, kSameResult);
 }
 
 }  // namespace

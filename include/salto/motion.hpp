@@ -1,6 +1,7 @@
 // Prescribed shape motion: every coordinate's angle and rate as exact functions of time.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -64,9 +65,18 @@ class CubicSpline;  // detail of measured angles, defined in src/detail/
 /// Immutable and thread-safe to evaluate.
 class Motion {
  public:
+  /// Two times a and b with |a - b| <= kStopTolerance max(|a|, |b|) are the same time (8 ulps:
+  /// 1.8e-15 s near 1 s) for every corner of the motion: move starts and ends, ends of tables.
+  /// Decimal times are not exact in binary: a move at 0.3 s lasting 0.58 s ends at
+  /// 0.8799999999999999 s, one ulp before a flight of 0.88 s, and 0.1 + 0.2 is
+  /// 0.30000000000000004; such near misses must not make stages of 1e-16 s, nor one-sided limits
+  /// that differ from those of the merged stop.
+  static constexpr double kStopTolerance = 8 * std::numeric_limits<double>::epsilon();
+
   /// Validates the specs against `model`: known coordinate names, each named once, finite
-  /// values, positive durations, moves in time order and not overlapping, sample times strictly
-  /// increasing. Throws MotionError.
+  /// values, positive durations, moves in time order and not overlapping (a move may start at
+  /// the same time, within kStopTolerance, as the previous one ends: 0.1 + 0.2, then 0.3),
+  /// sample times strictly increasing. Throws MotionError.
   static Motion Build(const BodyModel& model, const std::vector<CoordinateMotionSpec>& specs);
   /// A motion that holds every coordinate at 0.
   static Motion Rigid(const BodyModel& model) { return Build(model, {}); }
@@ -84,18 +94,23 @@ class Motion {
 
   /// Angles q (rad) and rates qdot (rad/s) of all coordinates at time t (s). At a breakpoint the
   /// rate is the one-sided limit `side`: an integrator working on [t0, t1] asks for the right
-  /// limit at t0 and the left limit at t1. Both arrays hold num_coordinates().
+  /// limit at t0 and the left limit at t1. A corner the same as t within kStopTolerance counts
+  /// as at t. Both arrays hold num_coordinates().
   void Evaluate(double t, double* q, double* qdot, Side side = Side::kRight) const;
 
-  /// True when coordinate i is changing somewhere in the open interval (t0, t1).
+  /// True when coordinate i is changing somewhere in the open interval (t0, t1), for longer
+  /// than kStopTolerance at either end (as Evaluate sees it).
   bool MovesDuring(int i, double t0, double t1) const;
 
   /// Sorted distinct times in (t0, t1) where some coordinate's motion is not smooth: move
-  /// starts and ends, ends of sampled tables. The integrator stops there.
+  /// starts and ends, ends of sampled tables. The integrator stops there. Times the same within
+  /// kStopTolerance count once (the earliest is kept), and those the same as t0 or t1 not at
+  /// all, so that no two stops (nor a stop and an end) are the same time.
   std::vector<double> Breakpoints(double t0, double t1) const;
 
   /// Sorted distinct interior knots of measured tables in (t0, t1): the spline is C2 there but
-  /// its third derivative jumps, so a high-order integrator steps exactly onto them.
+  /// its third derivative jumps, so a high-order integrator steps exactly onto them. Merged
+  /// like Breakpoints: none the same, within kStopTolerance, as another or as t0 or t1.
   std::vector<double> Knots(double t0, double t1) const;
 
   /// The specs this motion was built from (for writing files).

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 // GCC 12 reports odeint's stepper copy as (maybe-)uninitialized (its scratch buffers are
-// resized before first use); silence that false positive for this file only.
+// resized before first use); silence that false positive for this file only. Clang does not
+// report it (and does not know -Wmaybe-uninitialized).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>

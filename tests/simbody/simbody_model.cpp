@@ -264,11 +264,33 @@ void SetInitialVelocity(const Model& model, const Eigen::Vector3d& l_W, SimTK::S
   for (int k = 0; k < 6; ++k) root.setOneU(*s, k, u[k]);
 }
 
+// Simbody's integrator of the given kind on the system.
+std::unique_ptr<SimTK::Integrator> MakeIntegrator(const SimTK::System& system,
+                                                  SimbodyIntegrator kind) {
+  switch (kind) {
+    case SimbodyIntegrator::kRungeKuttaMerson:
+      return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+    case SimbodyIntegrator::kRungeKuttaFeldberg:
+      return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+    case SimbodyIntegrator::kRungeKutta3:
+      return std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  }
+  throw std::invalid_argument("unknown Simbody integrator");
+}
+
 }  // namespace
 
 SimbodyRun SimulateWithSimbody(const Dive& dive, double accuracy) {
+  SimbodyOptions options;
+  options.accuracy = accuracy;
+  return SimulateWithSimbody(dive, options);
+}
+
+SimbodyRun SimulateWithSimbody(const Dive& dive, const SimbodyOptions& options) {
+  const double accuracy = options.accuracy;
   const auto wall_start = std::chrono::steady_clock::now();
   Model model(dive);
+  const auto integration_start = std::chrono::steady_clock::now();
   const SimTK::MobilizedBody& root = model.matter.getMobilizedBody(model.root);
   SimbodyRun run;
   run.mobilized_bodies = model.mobilized_bodies;
@@ -301,16 +323,18 @@ SimbodyRun SimulateWithSimbody(const Dive& dive, double accuracy) {
   for (double t1 : stops) {
     model.shape->interval_end = t1;
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Time);  // the side at s's time may have changed
-    SimTK::RungeKuttaMersonIntegrator integ(model.system);
+    const std::unique_ptr<SimTK::Integrator> integrator =
+        MakeIntegrator(model.system, options.integrator);
+    SimTK::Integrator& integ = *integrator;
     integ.setAccuracy(accuracy);
     integ.setConstraintTolerance(accuracy);
     integ.setFinalTime(t1);
-    integ.setReturnEveryInternalStep(true);
+    integ.setReturnEveryInternalStep(options.observe);
     integ.setAllowInterpolation(false);
     integ.initialize(s);
     while (!integ.isSimulationOver()) {
       integ.stepTo(t1);
-      observe(integ.getState());
+      if (options.observe) observe(integ.getState());
     }
     if (integ.getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
       throw std::runtime_error(
@@ -327,8 +351,9 @@ SimbodyRun SimulateWithSimbody(const Dive& dive, double accuracy) {
   run.q_WB = Eigen::Quaterniond(R_WB).normalized();
   if (run.q_WB.w() < 0) run.q_WB.coeffs() *= -1;
   run.L_B = R_WB.transpose() * CentralMomentum(model, s).head<3>();
-  run.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const auto wall_end = std::chrono::steady_clock::now();
+  run.wall_seconds = std::chrono::duration<double>(wall_end - wall_start).count();
+  run.integration_seconds = std::chrono::duration<double>(wall_end - integration_start).count();
   return run;
 }
 

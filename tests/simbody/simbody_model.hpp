@@ -46,6 +46,25 @@ struct SimbodyRun {
   long steps = 0;            ///< accepted steps over all intervals
   long realizations = 0;     ///< Simbody realizations over all intervals
   double wall_seconds = 0;   ///< model building and integration
+  double integration_seconds = 0;  ///< integration alone (initial velocity solve included)
+};
+
+/// Simbody's error-controlled one-step integrators (SimTK::Integrator subclasses). Its
+/// CPodesIntegrator (BDF or Adams) is left out: on these models its step size collapses to
+/// ~1e-18 s inside the first move and it never finishes.
+enum class SimbodyIntegrator {
+  kRungeKuttaMerson,    ///< RungeKuttaMersonIntegrator, 4(5): the default
+  kRungeKuttaFeldberg,  ///< RungeKuttaFeldbergIntegrator, 4(5)
+  kRungeKutta3,         ///< RungeKutta3Integrator, 2(3)
+};
+
+/// Options of SimulateWithSimbody.
+struct SimbodyOptions {
+  double accuracy = 1e-12;  ///< Simbody's relative accuracy per step (and constraint tolerance)
+  SimbodyIntegrator integrator = SimbodyIntegrator::kRungeKuttaMerson;
+  /// Realise the momentum after every accepted step for momentum_drift and max_com_speed; off
+  /// for timing, as it costs a velocity realisation per step.
+  bool observe = true;
 };
 
 /// Builds `dive` as a Simbody model and integrates it from t = 0 to dive.duration with a
@@ -55,5 +74,9 @@ struct SimbodyRun {
 /// prescribed by dive.motion. The initial root velocity is chosen from Simbody's own momentum
 /// map so that the momentum about the system CoM is dive.L0_B and the CoM is at rest.
 SimbodyRun SimulateWithSimbody(const Dive& dive, double accuracy);
+
+/// The same with a choice of integrator and without the per-step observation if asked
+/// (bench/simbody_bench.cpp).
+SimbodyRun SimulateWithSimbody(const Dive& dive, const SimbodyOptions& options);
 
 }  // namespace salto::testing

@@ -1,0 +1,553 @@
+#!/usr/bin/python3
+"""Measures salto's speed and accuracy and writes docs/performance.md with its figure.
+
+Runs, on an already built tree (`make perf` builds first):
+  - `salto bench --json` over examples x integrators x rtol 1e-4 .. 1e-13: the work-precision
+    diagram docs/images/work_precision.{png,svg} and the table of evaluations per target error;
+  - build/bench/salto_bench (Google Benchmark): time per dive at the defaults, cost of one
+    right-hand-side evaluation against segment count, and the thread speed-up of parallel scans
+    (benchmark ScanThreads) when that benchmark is present;
+  - build/bench/salto_simbody_bench --json: salto against Simbody at equal final accuracy.
+Then writes docs/performance.md whole from the template below and the measured tables, with the
+machine, its load, the date and the commit.
+
+  /usr/bin/python3 scripts/performance.py [--build build] [--quick] [--no-simbody]
+
+The integrator names come from `salto bench --help`, so new integrators join by themselves.
+Only the standard library and Debian's python3-matplotlib are needed.
+"""
+
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+# the work-precision sweep: half decades from 1e-4 to 1e-13
+RTOLS = [10 ** (-k / 2) for k in range(8, 27)]
+# the targets of the summary table, rad
+TARGETS = [1e-8, 1e-10]
+# examples in the diagram (all examples go into the table)
+PLOTTED = ["default", "measured_arm", "human_pike_two_and_half"]
+
+
+def run(cmd, **kw):
+    """Runs a command, returns its standard output; stops the script with its stderr on failure."""
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        sys.exit(f"performance.py: {' '.join(map(str, cmd))} failed ({p.returncode}):\n{p.stderr}")
+    return p.stdout
+
+
+def progress(text):
+    print(text, file=sys.stderr, flush=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# the machine
+
+
+def machine(build):
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    compiler = "unknown"
+    cache = build / "CMakeCache.txt"
+    build_type = "unknown"
+    if cache.exists():
+        text = cache.read_text()
+        m = re.search(r"^CMAKE_CXX_COMPILER:\w+=(.*)$", text, re.M)
+        if m:
+            version = subprocess.run([m.group(1), "--version"], capture_output=True, text=True)
+            compiler = version.stdout.splitlines()[0] if version.returncode == 0 else m.group(1)
+        m = re.search(r"^CMAKE_BUILD_TYPE:\w+=(.*)$", text, re.M)
+        if m:
+            build_type = m.group(1) or "unset"
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip() or "unknown"
+    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "arch": platform.machine(),
+        "compiler": compiler,
+        "build_type": build_type,
+        "commit": commit + (" with uncommitted changes" if dirty else ""),
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# salto bench: the work-precision sweep
+
+
+def integrators(salto):
+    """The --integrator names of `salto bench --help` (CLI11 prints them as TEXT:{a,b,c})."""
+    m = re.search(r"--integrator\s+\S*?\{([^}]*)\}", run([salto, "bench", "--help"]))
+    if not m:
+        sys.exit("performance.py: no integrator list in `salto bench --help`")
+    return [n.strip() for n in m.group(1).split(",") if n.strip()]
+
+
+def bench(salto, path, integrator, rtol, repeat):
+    out = run([salto, "bench", str(path), "--json", "--repeat", str(repeat),
+               "--integrator", integrator, "--rtol", f"{rtol:.3g}"])
+    return json.loads(out)
+
+
+def sweep(salto, examples, names, repeat):
+    points = []  # one salto bench JSON per (example, integrator, rtol)
+    for path in examples:
+        for name in names:
+            progress(f"  {path.stem} {name}")
+            for rtol in RTOLS:
+                points.append(dict(bench(salto, path, name, rtol, repeat), example=path.stem))
+    return points
+
+
+def needed(points, target, key):
+    """`key` (rhs_evaluations or us_per_dive) at which a sweep (loose to tight) first reaches the
+    target error for good: log-log interpolation between the last point above the target and the
+    first of the points below it from which every tighter point stays below."""
+    pts = sorted(points, key=lambda p: -p["rtol"])
+    for i, p in enumerate(pts):
+        if all(q["error"] <= target for q in pts[i:]):
+            if i == 0:
+                return p[key]
+            a, b = pts[i - 1], p
+            if a["error"] <= 0 or b["error"] <= 0:
+                return b[key]
+            s = (math.log(target) - math.log(a["error"])) / (math.log(b["error"]) - math.log(a["error"]))
+            return math.exp(math.log(a[key]) + s * (math.log(b[key]) - math.log(a[key])))
+    return None
+
+
+def geometric_mean(xs):
+    return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else None
+
+
+def plot(points, names, simbody, out_base):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    examples = [e for e in PLOTTED if any(p["example"] == e for p in points)]
+    fig, axes = plt.subplots(2, len(examples), figsize=(4.6 * len(examples), 8), squeeze=False)
+    markers = "osD^v<>px*"
+    floor = 1e-16
+    for col, example in enumerate(examples):
+        top, bottom = axes[0][col], axes[1][col]
+        for k, name in enumerate(names):
+            pts = sorted((p for p in points if p["example"] == example and p["integrator"] == name),
+                         key=lambda p: -p["rtol"])
+            err = [max(p["error"], floor) for p in pts]
+            top.loglog([p["rhs_evaluations"] for p in pts], err, marker=markers[k % len(markers)],
+                       ms=4, label=name)
+            bottom.loglog([p["us_per_dive"] for p in pts], err, marker=markers[k % len(markers)],
+                          ms=4, label=name)
+        # Simbody's sweeps of the same dive, if it was measured, in the time panel
+        for d in simbody.get("dives", []) if simbody else []:
+            if Path(d["file"]).stem != example or "simbody_sweeps" not in d:
+                continue
+            for sname, sw in d["simbody_sweeps"].items():
+                bottom.loglog([1e6 * s["seconds"] for s in sw], [max(s["error"], floor) for s in sw],
+                              ls=":", marker=".", label=f"Simbody {sname}")
+        title = pts[0]["dive"] if pts else example
+        top.set_title(f"{example}\n({pts[0]['segments']} segments)" if pts else example, fontsize=10)
+        for ax in (top, bottom):
+            for t in TARGETS:
+                ax.axhline(t, color="grey", lw=0.6, ls="--")
+            ax.grid(True, which="major", lw=0.3)
+            ax.set_ylabel("final orientation error (rad)")
+        top.set_xlabel("right-hand-side evaluations per dive")
+        bottom.set_xlabel("wall time per dive (us)")
+        del title
+    axes[0][0].legend(fontsize=8)
+    axes[1][-1].legend(fontsize=7)
+    fig.suptitle("salto work-precision: error against rtol 1e-14 (rkf78), rtol 1e-4 .. 1e-13",
+                 fontsize=11)
+    fig.tight_layout()
+    out_base.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out_base.with_suffix(".png"), dpi=110)
+    fig.savefig(out_base.with_suffix(".svg"))
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------------------------
+# Google Benchmark and Simbody
+
+
+def google_benchmark(binary, pattern, min_time=None):
+    cmd = [binary, f"--benchmark_filter={pattern}", "--benchmark_format=json"]
+    if min_time:
+        cmd.append(f"--benchmark_min_time={min_time}")
+    return json.loads(run(cmd))["benchmarks"]
+
+
+def listed(binary):
+    return run([binary, "--benchmark_list_tests=true"]).split()
+
+
+# ---------------------------------------------------------------------------------------------
+# the page
+
+
+def fmt_us(us):
+    if us is None:
+        return "-"
+    if us >= 1e6:
+        return f"{us / 1e6:.2f} s"
+    if us >= 1e4:
+        return f"{us / 1e3:.0f} ms"
+    if us >= 1e3:
+        return f"{us / 1e3:.1f} ms"
+    return f"{us:.0f} us" if us >= 100 else f"{us:.1f} us"
+
+
+def fmt_n(n):
+    return "-" if n is None else f"{n:.0f}"
+
+
+def sci(x, digits=1):
+    if x is None:
+        return "-"
+    return f"{x:.{digits}e}".replace("e-0", "e-").replace("e+0", "e")
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def work_precision_section(points, names):
+    examples = sorted({p["example"] for p in points})
+    segments = {p["example"]: p["segments"] for p in points}
+    out = []
+    winners = {}
+    for target in TARGETS:
+        cost = {}  # (example, integrator) -> (evaluations, us)
+        for e in examples:
+            for name in names:
+                sw = [p for p in points if p["example"] == e and p["integrator"] == name]
+                cost[e, name] = (needed(sw, target, "rhs_evaluations"),
+                                 needed(sw, target, "us_per_dive"))
+        rows = []
+        for e in examples:
+            reached = [cost[e, n][0] for n in names if cost[e, n][0] is not None]
+            fewest = min(reached) if reached else None
+            rows.append([f"`{e}` ({segments[e]})"] + [
+                ("**{}**" if cost[e, n][0] == fewest else "{}").format(
+                    f"{fmt_n(cost[e, n][0])} ({fmt_us(cost[e, n][1])})")
+                if cost[e, n][0] is not None else "-" for n in names])
+        means = {}
+        for n in names:
+            evals = [cost[e, n][0] for e in examples]
+            means[n] = geometric_mean(evals) if None not in evals else None
+        rows.append(["geometric mean"] + [fmt_n(means[n]) for n in names])
+        winners[target] = sorted((m, n) for n, m in means.items() if m is not None)
+        out.append(f"Error {sci(target, 0)} rad: right-hand-side evaluations per dive (wall time) "
+                   "needed, interpolated log-log between the sweep's points; bold the fewest, - "
+                   "where the error does not stay below the target down to rtol 1e-13.\n")
+        out.append(table(["dive (segments)"] + [f"`{n}`" for n in names], rows))
+        out.append("")
+    summary = []
+    for target in TARGETS:
+        ranked = winners[target]
+        if ranked:
+            best, runner = ranked[0], ranked[1] if len(ranked) > 1 else None
+            line = (f"at {sci(target, 0)} rad `{best[1]}` needs the fewest evaluations "
+                    f"(geometric mean {best[0]:.0f}")
+            line += f"; next `{runner[1]}` with {runner[0]:.0f})" if runner else ")"
+            summary.append(line)
+    return "\n".join(out), summary, winners
+
+
+def simbody_section(simbody):
+    if simbody is None:
+        return ("Not measured in this run (`salto_simbody_bench` was not built: Debian's "
+                "libsimbody-dev is missing, or the script ran with --no-simbody).", [])
+    rows, ratios = [], []
+    for d in simbody["dives"]:
+        if "skipped" in d:
+            continue
+        for c in d["comparisons"]:
+            target = ("salto's own error at rtol 1e-10" if c["target"] == "salto_default_rtol"
+                      else "1e-8 rad")
+            for s in c["simbody"]:
+                if not s["reached"]:
+                    rows.append([f"`{Path(d['file']).stem}`", target, s["integrator"],
+                                 "not reached", "", "", "", ""])
+                    continue
+                rows.append([
+                    f"`{Path(d['file']).stem}` ({d['segments']} seg.)", target,
+                    s["integrator"],
+                    f"{sci(s['accuracy'])}: {sci(s['error'])} rad",
+                    f"{sci(c['salto']['rtol'], 0)}: {sci(c['salto']['error'])} rad",
+                    fmt_us(s["us_per_dive"]), fmt_us(s["salto_us_per_dive"]),
+                    f"**{s['ratio']:.0f}**" if s["integrator"] == c["fastest_simbody"]
+                    else f"{s['ratio']:.0f}"])
+            if c["ratio"] is not None:
+                ratios.append((Path(d["file"]).stem, target, c["fastest_simbody"], c["ratio"]))
+    text = table(["dive", "target", "Simbody integrator", "Simbody accuracy: error",
+                  "salto rtol: error", "Simbody per dive", "salto per dive", "ratio"], rows)
+    return text, ratios
+
+
+def threads_section(runs):
+    if not runs:
+        return ("Not measured: `build/bench/salto_bench` has no `ScanThreads` benchmark yet. "
+                "When it has (threads 1 and 2), this section shows its wall times and speed-up.")
+    groups = {}  # benchmark family -> {threads: run}; names are FamilyThreads/<threads>/...
+    for b in runs:
+        m = re.match(r"(\w*Threads)/(\d+)", b["name"])
+        if m and b.get("run_type", "iteration") == "iteration":
+            groups.setdefault(m.group(1), {})[int(m.group(2))] = b
+    rows = []
+    for family, by in sorted(groups.items(), key=lambda g: g[0] != "ScanThreads"):
+        one = by.get(1)
+        for t, b in sorted(by.items()):
+            speedup = one["real_time"] / b["real_time"] if one else None
+            rows.append([f"`{family}`", t, f"{b['real_time']:.3g} {b.get('time_unit', 'ns')}",
+                         f"{speedup:.2f}" if speedup else "-"])
+    return ("Wall time of one scan (`ScanThreads`: the one-arm diver's flight time against "
+            "momentum, the paper's figure) and of a batch of 64 simulations (`BatchThreads`), "
+            "with 1 and 2 threads; the speed-up is bounded by the cores the other jobs on this "
+            "machine leave free (see the load above).\n\n"
+            + table(["benchmark", "threads", "wall time", "speed-up against 1 thread"], rows))
+
+
+def reflow(page, width=100):
+    """Re-wraps the page's paragraphs and bullets (the template's lines took substituted values of
+    any length); tables, headings, images and code stay as they are."""
+    blocks, out = page.split("\n\n"), []
+    for block in blocks:
+        lines = block.split("\n")
+        if any(l.startswith(("|", "#", "!", "```", "    ")) for l in lines):
+            out.append(block)
+        elif lines[0].startswith("- "):
+            items, current = [], []
+            for l in lines:
+                if l.startswith("- ") and current:
+                    items.append(current)
+                    current = []
+                current.append(l.strip().removeprefix("- "))
+            items.append(current)
+            out.append("\n".join(textwrap.fill(" ".join(i), width, initial_indent="- ",
+                                                subsequent_indent="  ", break_on_hyphens=False,
+                                                break_long_words=False) for i in items))
+        else:
+            out.append(textwrap.fill(" ".join(l.strip() for l in lines), width,
+                                     break_on_hyphens=False, break_long_words=False))
+    return "\n\n".join(out)
+
+
+TEMPLATE = """# Performance
+
+This page is written by `scripts/performance.py` (`make perf` builds and runs it); edit the
+template in the script, not the page. Measured {date} at commit {commit}.
+
+**Machine**: {cpu}, {cores} hardware threads ({arch}), {compiler}, CMake build type
+{build_type}. Load average {load_before} before the run and {load_after} after it on this
+shared machine, so absolute times are upper bounds; ratios measured in one process (salto
+against Simbody, threads against one thread) are the numbers to compare.
+
+## What is measured, and how
+
+- `salto bench FILE [--rtol X] [--integrator NAME] [--repeat N] [--json]` (`docs/cli.md`) runs
+  one dive N times and prints the median wall time per dive `us_per_dive`, the right-hand-side
+  evaluations `rhs_evaluations` and `error`, the angle (rad) of the final orientation from a
+  reference run with rkf78 at rtol 1e-14 (its own error is 1e-13 .. 2e-12 rad, from runs at
+  rtol 1e-15 with rkf78, dopri5 and bulirsch_stoer: the floor of the diagram), plus `momentum_error`, the relative error of the final L_B.
+- `make bench` (or `build/bench/salto_bench`) runs Google Benchmark on
+  `Simulate/<example>/rtol1e-10` (one whole simulation at the default tolerance, with counters
+  `rhs_evaluations` and `error_rad` as above) and `RhsEvaluation/<n>` (one evaluation of the
+  right-hand side during a move for a binary tree of n segments with one moving coordinate each).
+- `build/bench/salto_simbody_bench` builds the same dive as a Simbody model (a Free root with
+  prescribed pins, the cross-engine tests' `tests/simbody/simbody_model.cpp`), sweeps Simbody's
+  integrators over accuracies 1e-3 .. 1e-12, takes for each the loosest accuracy whose final
+  orientation error against salto's reference meets the target (and whose next tighter accuracy
+  meets it too), and times the two engines in alternation in the same process.
+
+## Work-precision: choosing the integrator
+
+Every example with every integrator at rtol 1e-4 .. 1e-13 (half decades; {repeat} timed runs
+each). Top row: final orientation error against right-hand-side evaluations, the machine-free
+cost; bottom row: against wall time, with Simbody's integrators on the same dive as dotted lines
+where measured. Dashed lines: 1e-8 and 1e-10 rad.
+
+![work-precision diagram](images/work_precision.png)
+
+Where a curve turns vertical at loose tolerances, the step size is capped by `max_step_angle` (0.5
+rad of body rotation per step, so that angles unwrap), not by the error control: the evaluations
+stop falling while the error still grows.
+
+{work_precision}
+Summary: {wp_summary}.{default_note}
+
+## salto per dive at the defaults
+
+Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive, wall time beside it
+(they differ when the other core is busy).
+
+{simulate_table}
+
+## Cost of one right-hand-side evaluation
+
+{rhs_table}
+
+The cost of an evaluation grows linearly with the segment count (one pass out, one in). During
+intervals without moves the inertia is constant and is inverted once per interval, so those
+evaluations cost a few tens of nanoseconds whatever the body.
+
+## salto against Simbody at equal final accuracy
+
+Both engines integrate the same body with the same prescribed joint angles; errors are final
+orientation angles against salto's rkf78 at rtol 1e-14. Simbody's time is the whole call
+(model building is a small part of it); the ratio is Simbody's median time over salto's, both
+timed in alternation in this process. Bold: Simbody's fastest integrator at that target, the
+fair comparison.
+
+{simbody_table}
+
+{simbody_summary}
+
+Simbody's `CPodesIntegrator` (BDF with Newton iteration, Adams with functional iteration) was
+tried as well: on these models its step size collapses to ~1e-18 s inside the first move and it
+never finishes, so it is left out.
+
+## Thread speed-up of parallel scans
+
+{threads_table}
+
+## Targets
+
+The performance issue asks for salto to be at least 1000 times faster than Simbody at equal final
+accuracy{target_status}, and for the one-armed 1.5-somersault dive
+(`one_arm_1.5_somersaults_2_twists`) to take at most 30 us{speed_status}.
+"""
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default="build", help="the CMake build folder (default build)")
+    ap.add_argument("--quick", action="store_true",
+                    help="fewer repetitions: a quick check of the script, not numbers to publish")
+    ap.add_argument("--no-simbody", action="store_true", help="skip the Simbody comparison")
+    ap.add_argument("--out", default=str(ROOT / "docs" / "performance.md"))
+    ap.add_argument("--image", default=str(ROOT / "docs" / "images" / "work_precision"))
+    ap.add_argument("--raw", help="also write every measured number to this JSON file")
+    args = ap.parse_args()
+    build = Path(args.build)
+    if not build.is_absolute():
+        build = ROOT / build
+    salto = build / "apps" / "salto"
+    salto_bench = build / "bench" / "salto_bench"
+    simbody_bench = build / "bench" / "salto_simbody_bench"
+    for b in (salto, salto_bench):
+        if not b.exists():
+            sys.exit(f"performance.py: {b} is missing: build first (make perf does)")
+
+    info = machine(build)
+    load_before = os.getloadavg()[0]
+    names = integrators(salto)
+    examples = sorted((ROOT / "examples").glob("*.yaml"))
+    repeat = 5 if args.quick else 40
+
+    progress(f"work-precision sweep: {len(examples)} examples x {names} x {len(RTOLS)} rtol")
+    points = sweep(salto, examples, names, repeat)
+
+    simbody = None
+    if not args.no_simbody and simbody_bench.exists():
+        progress("salto against Simbody (a few minutes)")
+        simbody = json.loads(run([simbody_bench, "--json", "--rounds", "3" if args.quick else "9"]))
+
+    plot(points, names, simbody, Path(args.image))
+
+    progress("Google Benchmark: Simulate, RhsEvaluation")
+    min_time = "0.05" if args.quick else None
+    gb = google_benchmark(salto_bench, "Simulate/|RhsEvaluation", min_time)
+    sims = [b for b in gb if b["name"].startswith("Simulate/")]
+    rhs = [b for b in gb if b["name"].startswith("RhsEvaluation/")]
+    segments = {p["example"]: (p["segments"], p["duration"]) for p in points}
+    sim_rows = []
+    for b in sims:
+        example = b["name"].split("/")[1]
+        seg, dur = segments.get(example, ("?", None))
+        sim_rows.append([f"`{example}` ({dur:.2f} s)" if dur else f"`{example}`", seg,
+                         fmt_us(b["cpu_time"]), fmt_us(b["real_time"]),
+                         fmt_n(b.get("rhs_evaluations")), f"{sci(b.get('error_rad'))} rad"])
+    simulate_table = table(["dive (flight)", "segments", "CPU time per dive", "wall time",
+                            "rhs evaluations", "error vs rtol 1e-14"], sim_rows)
+
+    def ns(x):
+        return f"{x / 1000:.2f} us" if x >= 1000 else f"{x:.0f} ns"
+    rhs_table = table(["segments"] + [str(int(b["segments"])) for b in rhs],
+                      [["one rhs evaluation during a move (CPU)"] + [ns(b["cpu_time"]) for b in rhs]])
+
+    threads_runs = []
+    if any(n.startswith("ScanThreads") for n in listed(salto_bench)):
+        progress("Google Benchmark: ScanThreads, BatchThreads")
+        threads_runs = google_benchmark(salto_bench, "ScanThreads|BatchThreads", min_time)
+
+    wp_text, wp_summary, winners = work_precision_section(points, names)
+    default_note = ""
+    default_name = names[0] if names else None
+    help_text = run([salto, "bench", "--help"])
+    m = re.search(r"(\w+) \([^()]*, the default\)", help_text)
+    if m:
+        default_name = m.group(1)
+    if winners.get(1e-10):
+        best = winners[1e-10][0][1]
+        default_note = (f" The default integrator is `{default_name}`"
+                        + (", the cheapest at the default tolerance's accuracy."
+                           if best == default_name else
+                           f"; at 1e-10 rad `{best}` is cheaper on these dives."))
+
+    simbody_table, ratios = simbody_section(simbody)
+    simbody_summary = ""
+    target_status = ""
+    if ratios:
+        simbody_summary = "Ratios against Simbody's fastest integrator: " + "; ".join(
+            f"`{e}` at {t}: {r:.0f} times ({i})" for e, t, i, r in ratios) + "."
+        worst = min(r for *_, r in ratios)
+        target_status = (f": met on every dive and target measured here (the smallest ratio is "
+                         f"{worst:.0f})" if worst >= 1000 else
+                         f": not met on every dive measured here (the smallest ratio is {worst:.0f})")
+    speed_status = ""
+    for b in sims:
+        if b["name"].split("/")[1] == "one_arm_1.5_somersaults_2_twists":
+            speed_status = f" (here {fmt_us(b['cpu_time'])} of CPU per dive at the defaults)"
+
+    load_after = os.getloadavg()[0]
+    page = TEMPLATE.format(
+        **info, load_before=f"{load_before:.1f}", load_after=f"{load_after:.1f}", repeat=repeat,
+        work_precision=wp_text, wp_summary="; ".join(wp_summary) or "no integrator reached the targets",
+        default_note=default_note, simulate_table=simulate_table, rhs_table=rhs_table,
+        simbody_table=simbody_table, simbody_summary=simbody_summary,
+        threads_table=threads_section(threads_runs), target_status=target_status,
+        speed_status=speed_status)
+    Path(args.out).write_text(reflow(page).rstrip() + "\n")
+    if args.raw:  # every measured number, for whoever wants to replot
+        Path(args.raw).write_text(json.dumps(
+            {"machine": info, "load": [load_before, load_after], "salto_bench": points,
+             "simbody": simbody, "google_benchmark": gb + threads_runs}, indent=1))
+    progress(f"wrote {args.out} and {args.image}.png/.svg")
+
+
+if __name__ == "__main__":
+    main()
