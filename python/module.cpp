@@ -1,25 +1,29 @@
 // The salto Python module (_salto): a thin front on the library. Results come back as nested
 // dicts of numpy arrays mirroring the JSON of docs/results.md; salto/__init__.py wraps them for
-// attribute access. Errors are Python exceptions carrying the command line's messages.
+// attribute access. Errors are Python exceptions carrying the command line's messages. This
+// file holds dives, simulation and batches; theory.cpp the closed forms, the kick model and the
+// phase split; design.cpp the designer and the scan.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <yaml-cpp/yaml.h>
 
-#include <Eigen/Eigenvalues>
-#include <numbers>
+#include <algorithm>
+#include <map>
+#include <charconv>
+#include <cstdint>
 
+#include "common.hpp"
+#include "salto/batch.hpp"
+#include "salto/design/designer.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/mass_properties.hpp"
+#include "salto/pose.hpp"
 #include "salto/simulate.hpp"
 #include "salto/theory/euler_top.hpp"
 
-namespace py = pybind11;
-
-namespace {
-
-constexpr double kTurn = 2 * std::numbers::pi;
-constexpr double kDeg = 180 / std::numbers::pi;
+namespace salto::python {
 
 py::array_t<double> Array(const std::vector<double>& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
@@ -35,7 +39,9 @@ py::array_t<double> Rows(size_t n, size_t width, const std::function<double(size
   return a;
 }
 
-py::dict Angles(const salto::BodyAngles& a) {
+namespace {
+
+py::dict Angles(const BodyAngles& a) {
   py::dict d;
   d["somersaults"] = a.somersault / kTurn;
   d["twists"] = a.twist / kTurn;
@@ -43,7 +49,9 @@ py::dict Angles(const salto::BodyAngles& a) {
   return d;
 }
 
-py::dict ResultDict(const salto::Dive& dive, const salto::SimulationResult& r) {
+}  // namespace
+
+py::dict ResultDict(const Dive& dive, const SimulationResult& r) {
   Eigen::Quaterniond q = r.q_WB;
   if (q.w() < 0) q.coeffs() *= -1;
   py::dict final_state;
@@ -100,12 +108,165 @@ py::dict ResultDict(const salto::Dive& dive, const salto::SimulationResult& r) {
   return doc;
 }
 
+py::dict TopDict(const theory::EulerTopOrbit& o) {
+  py::dict d;
+  d["energy"] = o.energy;
+  d["period"] = o.period;
+  d["solid_angle"] = o.solid_angle;
+  d["rotation"] = o.rotation;
+  d["rotation_number"] = o.rotation_number;
+  d["family"] = theory::FamilyName(o.family);
+  d["axis"] = o.axis;
+  d["steady"] = o.steady;
+  d["momentum"] = o.l;
+  d["cap_solid_angle"] = o.cap_solid_angle;
+  d["m"] = o.m;
+  d["h"] = o.h;
+  return d;
+}
+
+SimulateOptions MakeSimulateOptions(int samples, double rtol, const std::string& integrator,
+                                    long max_steps) {
+  SimulateOptions o;
+  o.samples = samples;
+  o.rtol = rtol;
+  o.max_steps = max_steps;
+  const std::optional<Integrator> chosen = salto::IntegratorNamed(integrator);
+  if (!chosen) {
+    std::string names;
+    for (const salto::IntegratorInfo& i : salto::Integrators())
+      names.append(names.empty() ? "'" : ", '").append(i.name).append("'");
+    throw py::value_error("integrator must be one of " + names + "; found '" + integrator + "'");
+  }
+  o.integrator = *chosen;
+  std::string why;
+  if (!o.IsValid(&why)) throw py::value_error(why);
+  return o;
+}
+
+Progress::Progress(py::object callback)
+    : callback_(std::move(callback)),
+      has_callback_(!callback_.is_none()),
+      caller_(std::this_thread::get_id()) {}
+
+ProgressFn Progress::Fn() {
+  return [this](std::size_t done, std::size_t total) { Report(done, total); };
+}
+
+void Progress::Report(std::size_t done, std::size_t total) {
+  // calls are serialised by ParallelFor, so last_ needs no lock
+  constexpr auto kInterval = std::chrono::milliseconds(50);
+  const bool on_caller = std::this_thread::get_id() == caller_;
+  const auto now = std::chrono::steady_clock::now();
+  const bool call = has_callback_ && (done == total || now - last_ >= kInterval);
+  if (!call && !on_caller) return;  // other workers take the GIL only to report
+  py::gil_scoped_acquire gil;
+  // Ctrl-C: Python runs signal handlers on its main thread only, which is the caller here
+  if (on_caller && PyErr_CheckSignals() != 0) throw py::error_already_set();
+  if (call) {
+    last_ = now;
+    callback_(done, total);
+  }
+}
+
+namespace {
+
+// Keys of the dive file whose values are text even when they look like numbers or booleans.
+bool TextKey(const std::string& key) {
+  return key == "name" || key == "parent" || key == "profile" || key == "preset" || key == "sex";
+}
+
+// A YAML node as plain Python values: maps as dicts (in file order), sequences as lists, plain
+// scalars as int, float, bool or None where they read as such (YAML's core schema), text
+// otherwise. Negative zero stays a float so that its sign survives a round trip.
+py::object FromYaml(const YAML::Node& node, bool text) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      py::dict d;
+      for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar();
+        d[py::str(key)] = FromYaml(kv.second, TextKey(key));
+      }
+      return d;
+    }
+    case YAML::NodeType::Sequence: {
+      py::list l;
+      for (const auto& item : node) l.append(FromYaml(item, false));
+      return l;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      if (text || node.Tag() == "!") return py::str(s);  // "!": a quoted scalar
+      if (s == "true") return py::bool_(true);
+      if (s == "false") return py::bool_(false);
+      if (s == "null" || s == "~") return py::none();
+      const char* end = s.data() + s.size();
+      std::int64_t i = 0;
+      if (auto [p, ec] = std::from_chars(s.data(), end, i);
+          !s.empty() && ec == std::errc() && p == end && !(i == 0 && s[0] == '-'))
+        return py::int_(i);
+      double x = 0;
+      if (auto [p, ec] = std::from_chars(s.data(), end, x);
+          !s.empty() && ec == std::errc() && p == end)
+        return py::float_(x);
+      return py::str(s);
+    }
+    default:
+      return py::none();
+  }
+}
+
+// The exception classes, created once in the module.
+struct Exceptions {
+  py::object dive_file_error, simulation_error, batch_error;
+};
+Exceptions* exceptions = nullptr;  // set in the module initialiser, never freed
+
+// Raises `type(message)` with the given attributes set.
+void Raise(const py::object& type, const std::string& message,
+           std::initializer_list<std::pair<const char*, py::object>> attributes) {
+  py::object e = type(message);
+  for (const auto& [name, value] : attributes) e.attr(name) = value;
+  PyErr_SetObject(type.ptr(), e.ptr());
+}
+
 }  // namespace
 
+}  // namespace salto::python
+
 PYBIND11_MODULE(_salto, m) {
+  using namespace salto::python;
+  namespace io = salto::io;
   m.doc() = "salto: twisting somersaults of shape-changing bodies (C++ core)";
-  py::register_exception<salto::io::DiveFileError>(m, "DiveFileError", PyExc_ValueError);
-  py::register_exception<salto::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+
+  exceptions = new Exceptions{
+      py::exception<salto::io::DiveFileError>(m, "DiveFileError", PyExc_ValueError),
+      py::exception<salto::SimulationError>(m, "SimulationError", PyExc_RuntimeError),
+      {}};
+  exceptions->batch_error =
+      py::exception<salto::BatchError>(m, "BatchError", exceptions->simulation_error.ptr());
+  exceptions->dive_file_error.attr("__doc__") =
+      "A rejected dive file; str() is the command line's message \"FILE:LINE: KEY: problem\". "
+      "Attributes file, line (1-based, 0 when unreadable), key, problem.";
+  exceptions->simulation_error.attr("__doc__") =
+      "A valid dive that cannot be simulated (for example more than 20 million steps).";
+  exceptions->batch_error.attr("__doc__") =
+      "A dive of simulate_many failed: str() is \"dive INDEX: why\", attribute index.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const salto::io::DiveFileError& e) {
+      Raise(exceptions->dive_file_error, e.what(),
+            {{"file", py::str(e.file())},
+             {"line", py::int_(e.line())},
+             {"key", py::str(e.key())},
+             {"problem", py::str(e.problem())}});
+    } catch (const salto::BatchError& e) {
+      Raise(exceptions->batch_error, e.what(), {{"index", py::int_(e.index())}});
+    } catch (const salto::SimulationError& e) {
+      Raise(exceptions->simulation_error, e.what(), {});
+    }
+  });
 
   py::class_<salto::Dive>(m, "Dive",
                           "A validated dive: body, motion, take-off momentum, flight time")
@@ -126,6 +287,68 @@ PYBIND11_MODULE(_salto, m) {
                                for (const auto& c : d.body.coordinates()) names.push_back(c.name);
                                return names;
                              })
+      .def(
+          "shape",
+          [](const salto::Dive& d, double t) {
+            // the coordinates' angles and rates at t, by name
+            const int n = d.body.num_coordinates();
+            std::vector<double> q(n), qdot(n);
+            d.motion.Evaluate(t, q.data(), qdot.data());
+            py::dict angles;
+            for (int i = 0; i < n; ++i) angles[py::str(d.body.coordinate(i).name)] = q[i];
+            return angles;
+          },
+          py::arg("t"), "The angle of every coordinate at time t (s), rad, as {name: angle}.")
+      .def(
+          "to_dict",
+          [](const salto::Dive& d) {
+            return FromYaml(YAML::Load(io::CanonicalDiveYaml(d)), false);
+          },
+          "The canonical dive (salto.expand) as plain dicts and lists: keys as in the dive "
+          "file, angles in rad, presets expanded. salto.dive_from_dict turns it back into a "
+          "Dive.")
+      .def(
+          "with_move_times",
+          [](const salto::Dive& d, const std::map<std::string, std::vector<std::pair<double, double>>>&
+                                       times) {
+            // the same dive with new (at, duration) for the moves of the named coordinates
+            std::vector<salto::CoordinateMotionSpec> specs = d.motion.specs();
+            for (const auto& [name, moves] : times) {
+              auto spec = std::find_if(specs.begin(), specs.end(),
+                                       [&](const auto& c) { return c.coordinate == name; });
+              if (spec == specs.end() || spec->sampled)
+                throw py::value_error("with_move_times: '" + name +
+                                      "' is not a coordinate with moves in this dive");
+              if (moves.size() != spec->moves.size())
+                throw py::value_error("with_move_times: '" + name + "' has " +
+                                      std::to_string(spec->moves.size()) + " moves; found " +
+                                      std::to_string(moves.size()) + " (at, duration) pairs");
+              for (size_t k = 0; k < moves.size(); ++k) {
+                spec->moves[k].at = moves[k].first;
+                spec->moves[k].duration = moves[k].second;
+              }
+            }
+            salto::Dive out = d;
+            try {
+              out.motion = salto::Motion::Build(d.body, specs);
+            } catch (const salto::MotionError& e) {
+              const std::string where =
+                  e.entry() >= 0 ? specs[e.entry()].coordinate + ": " : std::string();
+              throw py::value_error("with_move_times: " + where + e.what());
+            }
+            for (const auto& spec : specs)
+              for (const salto::Move& m : spec.moves)
+                if (m.at < 0 ||
+                    m.at + m.duration > d.duration * (1 + salto::Motion::kStopTolerance))
+                  throw py::value_error("with_move_times: a move of '" + spec.coordinate +
+                                        "' lies outside the flight (0 to " +
+                                        std::to_string(d.duration) + " s)");
+            return out;
+          },
+          py::arg("times"),
+          "The same dive with new timings: times = {coordinate: [(at, duration), ...]} in s, "
+          "one pair per move of that coordinate, targets and profiles kept. Validated like a "
+          "dive file's motion (ValueError). Much faster than a round trip through to_dict.")
       .def("__repr__", [](const salto::Dive& d) {
         std::string r = "<salto.Dive '";
         r.append(d.name).append("': ").append(std::to_string(d.body.num_segments()));
@@ -133,47 +356,112 @@ PYBIND11_MODULE(_salto, m) {
         return r;
       });
 
-  m.def("load", &salto::io::LoadDiveFile, py::arg("path"), "Load and validate a dive file (YAML).");
-  m.def("parse", &salto::io::ParseDive, py::arg("text"), py::arg("name") = "<string>",
+  m.attr("DEFAULT_MAX_STEPS") = salto::SimulateOptions{}.max_steps;
+
+  // the library's result, kept next to its Python mirror for the phase split
+  py::class_<salto::SimulationResult>(m, "_NativeResult");
+
+  m.def("load", &io::LoadDiveFile, py::arg("path"),
+        "Load and validate a dive file (YAML); \"-\" reads standard input.");
+  m.def("parse", &io::ParseDive, py::arg("text"), py::arg("name") = "<string>",
         py::arg("folder") = ".", "Parse and validate dive-file text; `folder` resolves CSV paths.");
-  m.def("expand", &salto::io::CanonicalDiveYaml, py::arg("dive"),
+  m.def("expand", &io::CanonicalDiveYaml, py::arg("dive"),
         "The canonical dive file: presets expanded into explicit segments.");
   m.def(
       "_simulate",
-      [](const salto::Dive& dive, int samples, double rtol, const std::string& integrator) {
-        salto::SimulateOptions o;
-        o.samples = samples;
-        o.rtol = rtol;
-        if (integrator == "cash_karp54")
-          o.integrator = salto::Integrator::kCashKarp54;
-        else if (integrator != "rkf78")
-          throw py::value_error("integrator must be 'rkf78' or 'cash_karp54'");
-        std::string why;
-        if (!o.IsValid(&why)) throw py::value_error(why);
+      [](const salto::Dive& dive, int samples, double rtol, const std::string& integrator,
+         long max_steps) {
+        const salto::SimulateOptions o = MakeSimulateOptions(samples, rtol, integrator, max_steps);
         salto::SimulationResult r;
         {
           py::gil_scoped_release release;  // long runs let other Python threads go on
           r = salto::Simulate(dive, o);
         }
-        return ResultDict(dive, r);
+        py::dict d = ResultDict(dive, r);
+        return py::make_tuple(d, std::move(r));
       },
-      py::arg("dive"), py::arg("samples") = 0, py::arg("rtol") = 1e-10,
-      py::arg("integrator") = "rkf78");
+      py::arg("dive"), py::arg("samples"), py::arg("rtol"), py::arg("integrator"),
+      py::arg("max_steps"));
+  m.def(
+      "_simulate_many",
+      [](const std::vector<const salto::Dive*>& given, int samples, double rtol,
+         const std::string& integrator, long max_steps, int threads, py::object progress) {
+        const salto::SimulateOptions o = MakeSimulateOptions(samples, rtol, integrator, max_steps);
+        if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
+        std::vector<salto::Dive> dives;
+        dives.reserve(given.size());
+        for (const salto::Dive* d : given) dives.push_back(*d);
+        Progress report(std::move(progress));
+        std::vector<salto::SimulationResult> results;
+        {
+          py::gil_scoped_release release;
+          results = salto::SimulateBatch(dives, o, {threads, report.Fn()});
+        }
+        py::list out;
+        for (size_t i = 0; i < results.size(); ++i)
+          out.append(py::make_tuple(ResultDict(dives[i], results[i]), std::move(results[i])));
+        return out;
+      },
+      py::arg("dives"), py::arg("samples"), py::arg("rtol"), py::arg("integrator"),
+      py::arg("max_steps"), py::arg("threads"), py::arg("progress"));
+  m.def(
+      "_simulate_many_final",
+      [](const std::vector<const salto::Dive*>& given, double rtol, const std::string& integrator,
+         long max_steps, int threads, py::object progress) {
+        // the final states only, as arrays: for batches of millions of dives
+        const salto::SimulateOptions o = MakeSimulateOptions(0, rtol, integrator, max_steps);
+        if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
+        std::vector<salto::Dive> dives;
+        dives.reserve(given.size());
+        for (const salto::Dive* d : given) dives.push_back(*d);
+        Progress report(std::move(progress));
+        const py::ssize_t n = static_cast<py::ssize_t>(dives.size());
+        py::array_t<double> time(n), somersaults(n), twists(n), tilt(n), phase(n),
+            quaternion({n, py::ssize_t{4}}), momentum({n, py::ssize_t{3}});
+        {
+          py::gil_scoped_release release;
+          const std::vector<salto::SimulationResult> results =
+              salto::SimulateBatch(dives, o, {threads, report.Fn()});
+          auto t = time.mutable_unchecked<1>(), s = somersaults.mutable_unchecked<1>(),
+               w = twists.mutable_unchecked<1>(), a = tilt.mutable_unchecked<1>(),
+               p = phase.mutable_unchecked<1>();
+          auto q = quaternion.mutable_unchecked<2>(), L = momentum.mutable_unchecked<2>();
+          for (py::ssize_t i = 0; i < n; ++i) {
+            const salto::SimulationResult& r = results[i];
+            Eigen::Quaterniond q_WB = r.q_WB;  // as in ResultDict: w >= 0
+            if (q_WB.w() < 0) q_WB.coeffs() *= -1;
+            t(i) = r.time;
+            s(i) = r.somersaults();
+            w(i) = r.twists();
+            a(i) = r.angles.tilt * kDeg;
+            p(i) = r.dynamic_phase;
+            q(i, 0) = q_WB.w();
+            q(i, 1) = q_WB.x();
+            q(i, 2) = q_WB.y();
+            q(i, 3) = q_WB.z();
+            for (int k = 0; k < 3; ++k) L(i, k) = r.L_B[k];
+          }
+        }
+        py::dict out;
+        out["time"] = time;
+        out["quaternion"] = quaternion;
+        out["angular_momentum_body"] = momentum;
+        out["somersaults"] = somersaults;
+        out["twists"] = twists;
+        out["tilt_deg"] = tilt;
+        out["dynamic_phase"] = phase;
+        return out;
+      },
+      py::arg("dives"), py::arg("rtol"), py::arg("integrator"), py::arg("max_steps"),
+      py::arg("threads"), py::arg("progress"));
   m.def(
       "segment_frames",
       [](const salto::Dive& dive, double t, const Eigen::Vector4d& q_wxyz) {
         // the body posed at time t with orientation q_WB, centred on the whole-body CoM, in W
-        salto::Workspace ws(dive.body);
-        dive.motion.Evaluate(t, ws.q.data(), ws.qdot.data());
-        const salto::MassProperties mp =
-            salto::ComputeMassProperties(dive.body, ws.q.data(), ws.qdot.data(), &ws);
-        const Eigen::Matrix3d R_WB = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3])
-                                         .normalized()
-                                         .toRotationMatrix();
+        salto::BodyPoser poser(dive.body);
+        const std::vector<salto::SegmentPose>& poses = poser.Pose(
+            dive.motion, t, Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]));
         const size_t n = dive.body.num_segments();
-        auto place = [&](const Eigen::Vector3d& p_B) {
-          return Eigen::Vector3d(R_WB * (p_B - mp.p_BoCm_B));
-        };
         py::dict d;
         d["names"] = [&] {
           std::vector<std::string> names;
@@ -185,18 +473,12 @@ PYBIND11_MODULE(_salto, m) {
           for (const auto& s : dive.body.segments()) parents.push_back(s.parent);
           return parents;
         }();
-        d["joint"] = Rows(n, 3, [&](size_t i, size_t j) { return place(ws.p_BoSo_B[i])[j]; });
-        d["com"] = Rows(n, 3, [&](size_t i, size_t j) { return place(ws.p_BoScm_B[i])[j]; });
+        d["joint"] = Rows(n, 3, [&](size_t i, size_t j) { return poses[i].p_CmSo_W[j]; });
+        d["com"] = Rows(n, 3, [&](size_t i, size_t j) { return poses[i].p_CmScm_W[j]; });
         py::list rotations, radii;
         for (size_t i = 0; i < n; ++i) {
-          // the segment's equivalent-inertia ellipsoid: semi-axes from its principal moments
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(dive.body.segment(i).I_Scm_S);
-          const Eigen::Vector3d J = eig.eigenvalues();
-          const double m5 = 5.0 / (2.0 * dive.body.segment(i).mass);
-          const Eigen::Vector3d a((m5 * (J[1] + J[2] - J[0])), (m5 * (J[0] + J[2] - J[1])),
-                                  (m5 * (J[0] + J[1] - J[2])));
-          radii.append(Eigen::Vector3d(a.cwiseMax(0.0).cwiseSqrt()));
-          rotations.append(Eigen::Matrix3d(R_WB * ws.R_BS[i] * eig.eigenvectors()));
+          radii.append(poser.ellipsoids()[i].radii);
+          rotations.append(poses[i].R_WE);
         }
         d["axes"] = rotations;
         d["radii"] = radii;
@@ -204,23 +486,9 @@ PYBIND11_MODULE(_salto, m) {
       },
       py::arg("dive"), py::arg("t"), py::arg("q_WB"),
       "Segments posed at time t (s) with orientation q_WB = [w, x, y, z]: joint centres and CoMs "
-      "in W (m, "
-      "relative to the whole-body CoM), and each segment's equivalent-inertia ellipsoid (principal "
-      "axes in W as "
-      "matrix columns, semi-axes in m).");
-  m.def(
-      "_top",
-      [](const Eigen::Vector3d& J, const Eigen::Vector3d& L) {
-        const auto o = salto::theory::SolveEulerTop(J, L);
-        py::dict d;
-        d["energy"] = o.energy;
-        d["period"] = o.period;
-        d["solid_angle"] = o.solid_angle;
-        d["rotation"] = o.rotation;
-        d["rotation_number"] = o.rotation_number;
-        d["axis"] = o.axis;
-        d["steady"] = o.steady;
-        return d;
-      },
-      py::arg("inertia"), py::arg("momentum"));
+      "in W (m, relative to the whole-body CoM), and each segment's equivalent-inertia "
+      "ellipsoid (principal axes in W as matrix columns, semi-axes in m).");
+
+  RegisterTheory(m);
+  RegisterDesign(m);
 }

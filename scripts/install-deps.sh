@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-math-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsimbody-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
-  chromium python3-pil
+  chromium python3-pil python3-distributed
   clang libclang-rt-14-dev
 )
 # the 3D view (docs/viewer.md) is built with npm; any Node.js with npm will do, so Debian's come

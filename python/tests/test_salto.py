@@ -54,15 +54,16 @@ def test_default_dive_is_three_twists_and_keeps_its_momentum():
     assert r.samples.t[0] == 0 and r.samples.t[-1] == r.final.time
 
 
-@pytest.mark.parametrize("bad", ["mass_negative", "inertia_triangle", "unknown_key_top", "moves_overlap", "syntax_error"])
-def test_bad_files_raise_the_command_line_message(bad):
-    path = os.path.join(BAD, bad + ".yaml")
+def test_bad_files_raise_the_command_line_message():
+    # every file of tests/bad/: test_bad_files.py
+    path = os.path.join(BAD, "mass_negative.yaml")
     with pytest.raises(salto.DiveFileError) as info:
         salto.load(path)
     cli = subprocess.run([CLI, "simulate", path], capture_output=True, text=True)
     assert cli.returncode == 2
     assert cli.stderr == "salto: " + str(info.value) + "\n"
     assert isinstance(info.value, ValueError)
+    assert info.value.key == "body.segments[1].mass" and info.value.file == path
 
 
 def test_parse_builds_a_dive_in_code():
@@ -86,7 +87,8 @@ def test_top_agrees_with_the_command_line():
     t = salto.top([14.3, 13.7, 0.9], [0, 60, 5])
     cli = json.loads(subprocess.run([CLI, "top", "--inertia", "14.3,13.7,0.9", "--momentum", "0,60,5", "--json"],
                                     capture_output=True, text=True, check=True).stdout)
-    for key in ["energy", "period", "solid_angle", "rotation", "rotation_number"]:
+    for key in ["energy", "period", "solid_angle", "rotation", "rotation_number", "family", "axis", "steady",
+                "momentum"]:
         assert getattr(t, key) == cli[key]
     assert math.isclose(t.rotation, 2 * t.energy * t.period / math.sqrt(3625) - t.solid_angle, rel_tol=1e-12)
 

@@ -1,0 +1,301 @@
+// The designer and the scan in Python (design/designer.hpp, design/scan.hpp): what
+// `salto design` and `salto scan` compute, with the same messages. DesignError becomes
+// salto.DesignError (a ValueError) whose text is what the command line prints after "salto: ".
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <tuple>
+
+#include "common.hpp"
+#include "design_common.hpp"
+#include "salto/design/designer.hpp"
+#include "salto/design/scan.hpp"
+#include "salto/presets/human.hpp"
+#include "salto/presets/one_arm_diver.hpp"
+
+namespace salto::python {
+
+ResolvedBody ResolveBody(const py::object& body) {
+  ResolvedBody r;
+  if (py::isinstance<Dive>(body)) {
+    r.dive = body.cast<const Dive*>();
+    // not owning: the dive (held by the caller's arguments) outlives the call
+    r.model = std::shared_ptr<const BodyModel>(std::shared_ptr<const BodyModel>(), &r.dive->body);
+    return r;
+  }
+  const std::string name = py::str(body);
+  if (name == "one_arm_diver")
+    r.model = std::make_shared<const BodyModel>(BodyModel::Build(OneArmDiver()));
+  else if (name == "human")
+    r.model = std::make_shared<const BodyModel>(BodyModel::Build(Human()));
+  else
+    throw py::value_error("body: found '" + name +
+                          "'; expected one_arm_diver, human, a salto.Dive or a dive file");
+  r.preset = name;
+  return r;
+}
+
+design::Technique MakeTechnique(const ResolvedBody& body, const py::object& moves_arg,
+                                double move_time, Profile profile) {
+  std::vector<design::ShapeChange> moves;
+  for (const auto& [coordinate, from, to] :
+       moves_arg.cast<std::vector<std::tuple<std::string, double, double>>>())
+    moves.push_back({coordinate, from, to});
+  const bool from_dive = body.preset != "one_arm_diver" && body.preset != "human";
+  if (from_dive && moves.empty())
+    throw design::DesignError(design::DesignError::Kind::kBadRequest,
+                              "a body from a dive needs its twist-starting move: give "
+                              "moves=[(COORD, FROM_DEG, TO_DEG)]");
+  const design::Technique base = body.preset == "one_arm_diver" ? design::OneArmTechnique(move_time)
+                                 : body.preset == "human"       ? design::HumanTechnique(move_time)
+                                                                : design::Technique{};
+  return design::ComposeTechnique(*body.model, base, moves,
+                                  from_dive ? &body.dive->motion : nullptr, move_time, profile);
+}
+
+namespace {
+
+Profile ProfileOf(const std::string& name) {
+  if (name == "cosine") return Profile::kCosine;
+  if (name == "quintic") return Profile::kQuintic;
+  if (name == "linear") return Profile::kLinear;
+  throw py::value_error("profile: found '" + name + "'; expected cosine, quintic or linear");
+}
+
+design::DesignOptions OptionsOf(const std::string& return_timing, double split) {
+  design::DesignOptions o;
+  o.split = split;
+  if (return_timing == "mirror")
+    o.return_timing = design::ReturnTiming::kMirror;
+  else if (return_timing == "adjust")
+    o.return_timing = design::ReturnTiming::kAdjust;
+  else if (return_timing == "auto")
+    o.return_timing = design::ReturnTiming::kAuto;
+  else
+    throw py::value_error("return_timing: found '" + return_timing +
+                          "'; expected auto, mirror or adjust");
+  return o;
+}
+
+const char* KindName(design::DesignError::Kind kind) {
+  using K = design::DesignError::Kind;
+  switch (kind) {
+    case K::kBadRequest:
+      return "bad_request";
+    case K::kNotSteady:
+      return "not_steady";
+    case K::kNoTwist:
+      return "no_twist";
+    case K::kUnreachable:
+      return "unreachable";
+    case K::kFlightTooShort:
+      return "flight_too_short";
+    case K::kAsymmetric:
+      return "asymmetric";
+    case K::kNoConvergence:
+      break;
+  }
+  return "no_convergence";
+}
+
+const char* LimitName(design::MinimumFlight::Limit limit) {
+  using L = design::MinimumFlight::Limit;
+  switch (limit) {
+    case L::kPureTwisting:
+      return "pure_twisting";
+    case L::kTwistsStopFitting:
+      return "twists_stop_fitting";
+    case L::kSolverLimit:
+      break;
+  }
+  return "solver_limit";
+}
+
+py::dict KickEstimateDict(const design::KickEstimate& k) {
+  py::dict d;
+  d["tilt"] = k.tilt;
+  d["somersault_inertia"] = k.somersault_inertia;
+  d["e_s"] = k.e_s;
+  d["e_t"] = k.e_t;
+  d["period"] = k.period;
+  d["solid_angle"] = k.solid_angle;
+  d["rotation"] = k.rotation;
+  d["twisting"] = k.twisting;
+  return d;
+}
+
+py::dict DesignDict(design::Design& d) {
+  py::dict out;
+  py::dict target, timings, terms;
+  target["somersaults"] = d.target.somersaults;
+  target["twists"] = d.target.twists;
+  target["flight_time"] = d.target.flight_time;
+  const design::Timings& t = d.timings;
+  timings["tau1"] = t.tau1;
+  timings["tau2"] = t.tau2;
+  timings["tau3"] = t.tau3;
+  timings["tau4"] = t.tau4;
+  timings["tau5"] = t.tau5;
+  timings["flight_time"] = t.flight_time();
+  const design::MasterFormulaTerms& f = d.terms;
+  terms["E_s"] = f.E_s;
+  terms["E2_mean"] = f.E2_mean;
+  terms["E_t"] = f.E_t;
+  terms["E4_mean"] = f.E4_mean;
+  terms["S"] = f.S;
+  terms["S_minus"] = f.S_minus;
+  terms["dynamic"] = f.dynamic;
+  out["target"] = target;
+  out["l"] = d.l;
+  out["timings"] = timings;
+  out["return_adjusted"] = d.return_adjusted;
+  out["kick"] = KickEstimateDict(d.kick);
+  out["kick_l"] = d.kick_l;
+  out["terms"] = terms;
+  out["check"] = ResultDict(d.dive, d.check);
+  out["somersault_error"] = d.somersault_error;
+  out["twist_error"] = d.twist_error;
+  out["off_axis"] = d.off_axis;
+  out["simulations"] = d.simulations;
+  out["dive"] = py::cast(std::move(d.dive));
+  return out;
+}
+
+py::dict ScanDict(const design::ScanResult& s) {
+  const size_t n = s.rows.size();
+  py::array_t<int> twists(static_cast<py::ssize_t>(n));
+  py::array_t<bool> feasible(static_cast<py::ssize_t>(n));
+  std::vector<double> l(n), flight(n), pure(n), tau3(n), tau4(n);
+  for (size_t i = 0; i < n; ++i) {
+    const design::ScanRow& r = s.rows[i];
+    twists.mutable_data()[i] = r.twists;
+    feasible.mutable_data()[i] = r.feasible;
+    l[i] = r.l;
+    flight[i] = r.flight_time;
+    pure[i] = r.pure_somersault;
+    tau3[i] = r.tau3;
+    tau4[i] = r.tau4;
+  }
+  py::dict rows;
+  rows["twists"] = twists;
+  rows["l"] = Array(l);
+  rows["flight_time"] = Array(flight);
+  rows["pure_somersault"] = Array(pure);
+  rows["tau3"] = Array(tau3);
+  rows["tau4"] = Array(tau4);
+  rows["feasible"] = feasible;
+  py::list limits;
+  for (const design::TwistLimit& lim : s.limits) {
+    py::dict d;
+    d["twists"] = lim.twists;
+    d["reachable"] = lim.reachable;
+    d["min_somersaults"] = lim.min_somersaults;
+    d["l_max"] = lim.l_max;
+    d["limit"] = LimitName(lim.limit);
+    d["min_flight_time"] = lim.min_flight_time;
+    d["fits_range"] = lim.fits_range;
+    d["l_low"] = lim.l_low;
+    d["l_high"] = lim.l_high;
+    d["reason"] = lim.reason;
+    limits.append(d);
+  }
+  py::dict options;
+  const design::ScanOptions& o = s.options;
+  options["somersaults"] = o.somersaults;
+  options["max_twists"] = o.max_twists;
+  options["l_min"] = o.l_min;
+  options["l_max"] = o.l_max;
+  options["l_step"] = o.l_step;
+  options["flight_min"] = o.flight_min;
+  options["flight_max"] = o.flight_max;
+  py::dict out;
+  out["rows"] = rows;
+  out["limits"] = limits;
+  out["max_feasible_twists"] = s.max_feasible_twists;
+  out["options"] = options;
+  return out;
+}
+
+py::object* design_error = nullptr;  // salto.DesignError, set once, never freed
+
+}  // namespace
+
+void RegisterDesign(py::module_& m) {
+  design_error =
+      new py::object(py::exception<design::DesignError>(m, "DesignError", PyExc_ValueError));
+  design_error->attr("__doc__") =
+      "No such dive, or a request out of range: str() is what `salto design` prints after "
+      "\"salto: \"; attribute kind: bad_request, not_steady, no_twist, unreachable, "
+      "flight_too_short, asymmetric or no_convergence.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const design::DesignError& e) {
+      py::object exc = (*design_error)(design::Describe(e));
+      exc.attr("kind") = KindName(e.kind());
+      PyErr_SetObject(design_error->ptr(), exc.ptr());
+    }
+  });
+
+  py::class_<design::ScanResult>(m, "_NativeScan");
+
+  m.def(
+      "_design",
+      [](const py::object& body_arg, double somersaults, int twists, double flight_time,
+         double move_time, const py::object& moves, const std::string& profile,
+         const std::string& return_timing, double split, const py::object& name) {
+        const ResolvedBody body = ResolveBody(body_arg);
+        const design::Technique t = MakeTechnique(body, moves, move_time, ProfileOf(profile));
+        const design::DesignOptions o = OptionsOf(return_timing, split);
+        std::optional<design::Design> d;
+        {
+          py::gil_scoped_release release;
+          d.emplace(design::DesignDive(*body.model, t, {somersaults, twists, flight_time}, o));
+        }
+        if (!name.is_none()) d->dive.name = name.cast<std::string>();
+        return DesignDict(*d);
+      },
+      py::arg("body"), py::arg("somersaults"), py::arg("twists"), py::arg("flight_time"),
+      py::arg("move_time"), py::arg("moves"), py::arg("profile"), py::arg("return_timing"),
+      py::arg("split"), py::arg("name"));
+
+  m.def(
+      "_scan",
+      [](const py::object& body_arg, double somersaults, int max_twists, double l_min, double l_max,
+         double l_step, double flight_min, double flight_max, double move_time,
+         const py::object& moves, const std::string& profile, const std::string& return_timing,
+         double split, int threads, py::object progress) {
+        if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
+        const ResolvedBody body = ResolveBody(body_arg);
+        const design::Technique t = MakeTechnique(body, moves, move_time, ProfileOf(profile));
+        design::ScanOptions o;
+        o.somersaults = somersaults;
+        o.max_twists = max_twists;
+        o.l_min = l_min;
+        o.l_max = l_max;
+        o.l_step = l_step;
+        o.flight_min = flight_min;
+        o.flight_max = flight_max;
+        o.design = OptionsOf(return_timing, split);
+        Progress report(std::move(progress));
+        design::ScanResult s;
+        {
+          py::gil_scoped_release release;
+          s = design::Scan(*body.model, t, o, {threads, report.Fn()});
+        }
+        py::dict d = ScanDict(s);
+        return py::make_tuple(d, std::move(s));
+      },
+      py::arg("body"), py::arg("somersaults"), py::arg("max_twists"), py::arg("l_min"),
+      py::arg("l_max"), py::arg("l_step"), py::arg("flight_min"), py::arg("flight_max"),
+      py::arg("move_time"), py::arg("moves"), py::arg("profile"), py::arg("return_timing"),
+      py::arg("split"), py::arg("threads"), py::arg("progress"));
+
+  m.def("_scan_csv", &design::ScanCsv, py::arg("scan"));
+}
+
+}  // namespace salto::python

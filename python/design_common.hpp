@@ -1,0 +1,35 @@
+// The body and technique arguments that salto.design, salto.scan and salto.kick share, resolved
+// the way `salto design --body ... --move ...` resolves them (apps/design_command.cpp).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+
+#include "salto/body.hpp"
+#include "salto/design/designer.hpp"
+#include "salto/dive.hpp"
+
+namespace salto::python {
+
+namespace py = pybind11;
+
+struct ResolvedBody {
+  std::shared_ptr<const BodyModel> model;
+  const Dive* dive = nullptr;  ///< the dive the body came from (owned by Python), or null
+  std::string preset;          ///< "one_arm_diver" or "human" when the body is a preset
+};
+
+/// `body` is a salto.Dive or the name of a preset ("one_arm_diver", "human"); other names
+/// raise ValueError.
+ResolvedBody ResolveBody(const py::object& body);
+
+/// The technique of `moves`, a list of (coordinate, from, to) in rad, on `body`: given moves
+/// replace a preset's technique (the preset's own when there are none: OneArmTechnique,
+/// HumanTechnique); on a dive's body they are required, and the coordinates they do not name
+/// hold the dive's take-off angles. Not checked against the body (Technique::Check).
+design::Technique MakeTechnique(const ResolvedBody& body, const py::object& moves, double move_time,
+                                Profile profile);
+
+}  // namespace salto::python
