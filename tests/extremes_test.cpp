@@ -327,8 +327,8 @@ TEST(Extremes, MovesOnTheBoundaries) {
   EXPECT_NEAR(q[dive.body.FindCoordinate("left")], 120 * kPi / 180, 1e-15);
 
   // decimal times: 0.3 + 0.58 is 0.8799999999999999 in binary, one ulp before the flight's
-  // end 0.88, so the last stage is a sliver of 1.1e-16 s. Today that sliver is reported as an
-  // interval of its own (docs/robustness.md); its numbers stay finite.
+  // end 0.88; such stops merge with the end (Motion::kStopTolerance), so there is no sliver
+  // of 1.1e-16 s: the last stage is the 0.38 s of both moves' common end.
   std::string decimal = kBoundaryDive;
   auto set = [&](const std::string& from, const std::string& to) {
     decimal.replace(decimal.find(from), from.size(), to);
@@ -342,6 +342,8 @@ TEST(Extremes, MovesOnTheBoundaries) {
   const IntervalSummary& last = r.intervals.back();
   Report("decimal_last_interval_s", last.end - last.start);
   Report("decimal_intervals", static_cast<double>(r.intervals.size()));
+  EXPECT_EQ(r.intervals.size(), 4u);
+  EXPECT_NEAR(last.end - last.start, 0.38, 1e-12);
   for (const IntervalSummary& i : r.intervals) {
     EXPECT_TRUE(std::isfinite(i.mean_energy) && std::isfinite(i.dynamic_phase));
     EXPECT_GT(i.end, i.start);

@@ -54,9 +54,4 @@ else()
   add_library(salto_viewer STATIC viewer_assets_stub.cpp)
 endif()
 target_include_directories(salto_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-
-# The salto command is declared after this folder: link it once the top folder is done.
-function(salto_link_viewer)
-  target_link_libraries(salto_cli PRIVATE salto_viewer)
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL salto_link_viewer)
+# linked into salto_app (the root CMakeLists.txt), which holds apps/html_view.cpp
