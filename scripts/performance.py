@@ -439,6 +439,19 @@ never finishes, so it is left out.
 The performance issue asks for salto to be at least 1000 times faster than Simbody at equal final
 accuracy{target_status}, and for the one-armed 1.5-somersault dive
 (`one_arm_1.5_somersaults_2_twists`) to take at most 30 us{speed_status}.
+
+Where the time goes (perf on that dive, 2026-12-12): ~60 % in the right-hand side during the two
+0.25 s arm moves (joint rotations, the segment sums of Theorem 2, the 3x3 solve: ~120 ns per
+evaluation for ~400 evaluations), the rest in the rigid stages (~590 cheap evaluations, where the
+twisting stage alone takes 37 of the 68 steps) and in the stepper. The step-angle cap does not
+bind at rtol 1e-10, and since the same session it costs no extra evaluation per step. What was
+tried and measured: Chebyshev interpolation of I^-1(t) and I^-1 A(t) per moving stage (they
+depend on time alone) needs more segment sums to fit (~65 per stage at degree 64, ~550 per dive at
+degree 16 with splitting) than the integration itself makes, so it was dropped; no integrator of
+Boost.Odeint beats rkf78 (the diagram above). What would reach 30 us: the rigid stages in closed
+form (L_B by Jacobi elliptic functions, the rotation about l by the incomplete elliptic integral
+of the third kind, both in Boost.Math; the theory/euler_top closed forms are the start), which
+removes ~60 % of the evaluations, plus a leaner moving-stage right-hand side.
 """
 
 
