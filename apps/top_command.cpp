@@ -14,15 +14,9 @@
 namespace salto::cli {
 namespace {
 
-// Bounds of salto top's inputs, like the dive-file loader's 1e9 (docs/cli.md): with them the
-// energy L.J^-1 L / 2 <= 1.5e27 J, l^2 and every product of the closed forms stay finite and
-// normal (the messages below spell them out). Before, `--momentum 0,1e308,1e308` overflowed to a
-// null energy with exit status 0.
-constexpr double kMaxMoment = 1e9;     // kg m^2, the largest principal moment
-constexpr double kMinMoment = 1e-9;    // kg m^2, the smallest
-constexpr double kMaxMomentum = 1e9;   // kg m^2/s, the largest |L_i|
-constexpr double kMinMomentum = 1e-9;  // kg m^2/s, the smallest |L| but 0
-
+// salto top's inputs are bounded like the dive-file loader's 1e9 (theory::CheckTopInput,
+// docs/cli.md): the energy L.J^-1 L / 2 <= 1.5e27 J, l^2 and every product of the closed forms
+// stay finite and normal. Before, `--momentum 0,1e308,1e308` overflowed to a null energy.
 struct TopArgs {
   std::string inertia, momentum;  // J1,J2,J3 and Lx,Ly,Lz, checked by NumberList
   bool json = false;
@@ -40,30 +34,9 @@ Eigen::Vector3d Three(const std::string& option, const std::string& text,
 int RunTop(const TopArgs& a) {
   const Eigen::Vector3d J = Three("--inertia", a.inertia, "J1,J2,J3");
   const Eigen::Vector3d L = Three("--momentum", a.momentum, "Lx,Ly,Lz");
-  for (double j : J)
-    if (!(j > 0))
-      throw BadInput(
-          fmt::format("--inertia: found {}; principal moments must be positive (kg m^2)", j));
-  for (double j : J)
-    if (j < kMinMoment || j > kMaxMoment)
-      throw BadInput(
-          fmt::format("--inertia: found {}; principal moments must be from 1e-9 to 1e9 kg m^2", j));
-  for (double x : L)
-    if (std::abs(x) > kMaxMomentum)
-      throw BadInput(fmt::format(
-          "--momentum: found {}; components must be at most 1e9 kg m^2/s in magnitude", x));
-  // |L| without underflow: (1e-300, 0, 0) has a length, and (1e-9, 0, 0) exactly 1e-9
-  const double scale = L.cwiseAbs().maxCoeff();
-  if (const double l = scale > 0 ? scale * (L / scale).norm() : 0; l > 0 && l < kMinMomentum)
-    throw BadInput(
-        fmt::format("--momentum: |L| = {} kg m^2/s; it must be 0 or at least 1e-9 kg m^2/s", l));
-  const double slack = 1e-9 * J.sum();
-  for (int i = 0; i < 3; ++i)
-    if (J[(i + 1) % 3] + J[(i + 2) % 3] < J[i] - slack)
-      throw BadInput(
-          fmt::format("--inertia: {}, {}, {} break the triangle inequality ({} + {} < {}): no "
-                      "rigid body has them",
-                      J[0], J[1], J[2], J[(i + 1) % 3], J[(i + 2) % 3], J[i]));
+  std::string field;
+  if (const std::string why = theory::CheckTopInput(J, L, &field); !why.empty())
+    throw BadInput("--" + field + ": " + why);
   const theory::EulerTopOrbit o = theory::SolveEulerTop(J, L);
   if (a.json) {
     // non-finite values (a separatrix has no period) become null

@@ -160,6 +160,10 @@ void RegisterTheory(py::module_& m) {
   m.def(
       "_top",
       [](const Eigen::Vector3d& J, const Eigen::Vector3d& L) {
+        // the command line's checks and messages (salto top --inertia/--momentum)
+        std::string field;
+        if (const std::string why = theory::CheckTopInput(J, L, &field); !why.empty())
+          throw py::value_error(field + ": " + why);
         return TopDict(theory::SolveEulerTop(J, L));
       },
       py::arg("inertia"), py::arg("momentum"));

@@ -1,6 +1,7 @@
 """Dive.with_move_times and simulate_many(final_only=True): the fast path of large batches
 (examples/dask). Checked against the slow path through dicts and full results."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -69,3 +70,15 @@ def test_every_integrator_by_name(design):
         assert abs(r.final.twists - 2) < 1e-6, name
     with pytest.raises(ValueError, match="integrator must be one of"):
         salto.simulate(design, integrator="euler")
+
+
+@pytest.mark.parametrize("inertia, momentum, message", [
+    ([1, 2, 3], [1e200, 1e200, 0], "momentum: found 1e+200; components must be at most 1e9"),
+    ([1, 2, 3], [1e-300, 0, 0], "momentum: |L| = 1e-300 kg m^2/s; it must be 0 or at least 1e-9"),
+    ([1e12, 1e12, 1e12], [0, 1, 0], "inertia: found 1000000000000; principal moments must be"),
+    ([1, 1, 3], [0, 1, 0], "break the triangle inequality"),
+])
+def test_top_rejects_what_the_command_line_rejects(inertia, momentum, message):
+    # salto.top shares theory::CheckTopInput with `salto top` (no silent inf or 0 energy)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        salto.top(inertia, momentum)

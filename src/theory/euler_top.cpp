@@ -1,5 +1,7 @@
 #include "salto/theory/euler_top.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <boost/math/special_functions/ellint_rf.hpp>
@@ -267,6 +269,36 @@ EulerTopOrbit SolveEulerTopAtEnergy(const Eigen::Vector3d& J, double energy, dou
     PeriodicOrbit(Jb, Jm, Js, delta, eps, l, -1, o);
   }
   return o;
+}
+
+std::string CheckTopInput(const Eigen::Vector3d& J, const Eigen::Vector3d& L_B,
+                          std::string* field) {
+  // beyond these, products such as l^2 / J overflow or underflow (a null energy otherwise)
+  constexpr double kMaxMoment = 1e9, kMinMoment = 1e-9;      // kg m^2
+  constexpr double kMaxMomentum = 1e9, kMinMomentum = 1e-9;  // kg m^2/s
+  *field = "inertia";
+  for (double j : J)
+    if (!(j > 0))
+      return fmt::format("found {}; principal moments must be positive (kg m^2)", j);
+  for (double j : J)
+    if (j < kMinMoment || j > kMaxMoment)
+      return fmt::format("found {}; principal moments must be from 1e-9 to 1e9 kg m^2", j);
+  const double slack = 1e-9 * J.sum();
+  for (int i = 0; i < 3; ++i)
+    if (J[(i + 1) % 3] + J[(i + 2) % 3] < J[i] - slack)
+      return fmt::format(
+          "{}, {}, {} break the triangle inequality ({} + {} < {}): no rigid body has them", J[0],
+          J[1], J[2], J[(i + 1) % 3], J[(i + 2) % 3], J[i]);
+  *field = "momentum";
+  for (double x : L_B)
+    if (!(std::abs(x) <= kMaxMomentum))
+      return fmt::format("found {}; components must be at most 1e9 kg m^2/s in magnitude", x);
+  // |L| without underflow: (1e-300, 0, 0) has a length, and (1e-9, 0, 0) exactly 1e-9
+  const double scale = L_B.cwiseAbs().maxCoeff();
+  if (const double l = scale > 0 ? scale * (L_B / scale).norm() : 0; l > 0 && l < kMinMomentum)
+    return fmt::format("|L| = {} kg m^2/s; it must be 0 or at least 1e-9 kg m^2/s", l);
+  field->clear();
+  return "";
 }
 
 const char* FamilyName(EulerTopOrbit::Family family) {

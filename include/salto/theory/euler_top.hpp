@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 namespace salto::theory {
 
@@ -137,6 +138,13 @@ EulerTopOrbit SolveEulerTop(const Eigen::Vector3d& J, const Eigen::Vector3d& L_B
 /// with energy = 0 is kAtRest). Near the separatrix the accuracy is limited by the rounding
 /// of 2E/l^2 - 1/J_mid in double; the energy is returned as given.
 EulerTopOrbit SolveEulerTopAtEnergy(const Eigen::Vector3d& J, double energy, double l);
+
+/// Checks input for SolveEulerTop at the boundary (files, command line, Python): principal
+/// moments J in [1e-9, 1e9] kg m^2 satisfying the triangle inequality (to 1e-9 of their sum),
+/// momentum components at most 1e9 kg m^2/s in magnitude and |L| = 0 or at least 1e-9, so that
+/// energies and periods stay finite. Empty when fine; otherwise the reason, and *field is set
+/// to "inertia" or "momentum".
+std::string CheckTopInput(const Eigen::Vector3d& J, const Eigen::Vector3d& L_B, std::string* field);
 
 /// The family's name in results (salto top --json, Python): "around_smallest",
 /// "around_largest", "separatrix", "spherical" or "at_rest".
