@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 
 namespace salto {
 
@@ -27,6 +28,11 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   moving_.clear();
   for (int i = 0; i < n; ++i)
     if (moves[i]) moving_.push_back(i);
+  moving_coordinates_.clear();
+  for (int c = 0; c < model_.num_coordinates(); ++c)
+    if (motion_.MovesDuring(c, t0, t1)) moving_coordinates_.push_back(c);
+  cached_ = 0;
+  cache_next_ = 0;
   rigid_ = moving_.empty();
   // the whole pose at t0, and the sums of the fixed part about the CoM there
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
@@ -43,18 +49,33 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     if (!moves[i]) static_sums_.Add(model_, ws_, i);
 }
 
-Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
-  const Eigen::Vector3d L_B = l_ref_ * Eigen::Vector3d(x[0], x[1], x[2]);
-  if (rigid_) return I_inv_rigid_ * L_B;
-  motion_.Evaluate(t, ws_.q.data(), ws_.qdot.data(),
+const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
+  for (int k = 0; k < cached_; ++k)
+    if (cache_[k].t == t) return cache_[k];
+  // only the moving coordinates and segments: the others keep the values of SetInterval
+  motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
                    t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
-  // only the moving segments: the others keep the poses and sums of SetInterval
   MassSums sums = static_sums_;
   for (int i : moving_) {
     UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
     sums.Add(model_, ws_, i);
   }
-  return AngularVelocity(sums.Finish(), L_B);
+  const MassProperties mp = sums.Finish();
+  ++shape_evaluations_;
+  ShapeTerms& entry = cache_[cache_next_];
+  cache_next_ = (cache_next_ + 1) % kShapeCache;
+  cached_ = std::min(cached_ + 1, kShapeCache);
+  entry.t = t;
+  entry.J_B = mp.I_Cm_B.inverse();
+  entry.b_B = entry.J_B * mp.A_B;
+  return entry;
+}
+
+Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
+  const Eigen::Vector3d L_B = l_ref_ * Eigen::Vector3d(x[0], x[1], x[2]);
+  if (rigid_) return I_inv_rigid_ * L_B;
+  const ShapeTerms& shape = ShapeAt(t);
+  return shape.J_B * L_B - shape.b_B;
 }
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {

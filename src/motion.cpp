@@ -160,6 +160,11 @@ void Motion::Evaluate(double t, double* q, double* qdot, Side side) const {
     EvaluateTrack(per_coordinate_[i], t, side, &q[i], &qdot[i]);
 }
 
+void Motion::Evaluate(double t, std::span<const int> coordinates, double* q, double* qdot,
+                      Side side) const {
+  for (int i : coordinates) EvaluateTrack(per_coordinate_[i], t, side, &q[i], &qdot[i]);
+}
+
 bool Motion::MovesDuring(int i, double t0, double t1) const {
   const Track& track = per_coordinate_[i];
   // by more than the stop tolerance, as Evaluate sees it

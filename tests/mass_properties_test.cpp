@@ -4,6 +4,11 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+// GCC 12 reports odeint's stepper copy as maybe-uninitialized (as in src/simulate.cpp)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <boost/numeric/odeint.hpp>
 
 #include "salto/dynamics.hpp"
 #include "salto/simulate.hpp"
@@ -199,6 +204,77 @@ TEST(MassProperties, CachedRightHandSideEqualsTheFullComputation) {
       EXPECT_LT((rhs.Omega(x, t) - full).norm(), kFormulationTolerance * 10 * full.norm()) << t;
     }
   }
+}
+
+// The right-hand side remembers I^-1 and I^-1 A at the last times it was asked for: a repeated
+// time gives the same bits as the first time, more distinct times than the cache holds are
+// still right, and a new interval forgets the old one.
+TEST(MassProperties, RememberedShapeTermsAreThoseOfTheirTime) {
+  std::mt19937_64 rng(79);
+  testing::RandomDiveOptions o;
+  o.segments = 6;
+  const Dive dive = testing::RandomDive(rng, o);
+  ReducedDynamics rhs(dive.body, dive.motion, 1.0), fresh(dive.body, dive.motion, 1.0);
+  std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
+  b.insert(b.begin(), 0.0);
+  b.push_back(dive.duration);
+  const DiveState x{3, -20, 7, 1, 0, 0, 0, 0};
+  int moving = 0;
+  for (size_t k = 0; k + 1 < b.size(); ++k) {
+    rhs.SetInterval(b[k], b[k + 1]);
+    if (rhs.interval_is_rigid()) continue;
+    ++moving;
+    // 40 distinct times, each asked for twice in a row and again 25 times later
+    std::vector<double> times;
+    for (int i = 0; i < 40; ++i) times.push_back(b[k] + (b[k + 1] - b[k]) * ((i * 17) % 40) / 40.0);
+    const long before = rhs.shape_evaluations();
+    std::vector<Eigen::Vector3d> first;
+    for (double t : times) {
+      first.push_back(rhs.Omega(x, t));
+      EXPECT_EQ(rhs.Omega(x, t), first.back()) << t;  // remembered: the same bits
+    }
+    EXPECT_EQ(rhs.shape_evaluations() - before, 40);
+    for (size_t i = 0; i + 25 < times.size(); ++i)
+      EXPECT_EQ(rhs.Omega(x, times[i + 25]), first[i + 25]);
+    for (size_t i = 0; i < times.size(); ++i) {
+      fresh.SetInterval(b[k], b[k + 1]);
+      EXPECT_EQ(fresh.Omega(x, times[i]), first[i]) << times[i];
+    }
+  }
+  EXPECT_GT(moving, 0);
+  // after SetInterval the remembered terms of another interval are not used
+  rhs.SetInterval(0, dive.duration);
+  fresh.SetInterval(0, dive.duration);
+  EXPECT_EQ(rhs.Omega(x, 0.5 * dive.duration), fresh.Omega(x, 0.5 * dive.duration));
+}
+
+// An rkf78 step makes the segment sums at 10 distinct times of its 13 stages, and the next step
+// starts where the last one ended: 9 new times per step.
+TEST(MassProperties, OneRungeKuttaStepSumsTheSegmentsAtItsDistinctTimes) {
+  std::mt19937_64 rng(80);
+  testing::RandomDiveOptions o;
+  o.segments = 4;
+  const Dive dive = testing::RandomDive(rng, o);
+  std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
+  b.insert(b.begin(), 0.0);
+  b.push_back(dive.duration);
+  ReducedDynamics rhs(dive.body, dive.motion, 1.0);
+  size_t k = 0;
+  while (k + 1 < b.size()) {
+    rhs.SetInterval(b[k], b[k + 1]);
+    if (!rhs.interval_is_rigid()) break;
+    ++k;
+  }
+  ASSERT_FALSE(rhs.interval_is_rigid());
+  boost::numeric::odeint::runge_kutta_fehlberg78<DiveState> stepper;
+  DiveState x{3, -20, 7, 1, 0, 0, 0, 0};
+  const double h = (b[k + 1] - b[k]) / 8;
+  stepper.do_step(std::ref(rhs), x, b[k], h);
+  EXPECT_EQ(rhs.evaluations(), 13);
+  EXPECT_EQ(rhs.shape_evaluations(), 10);
+  stepper.do_step(std::ref(rhs), x, b[k] + h, h);
+  EXPECT_EQ(rhs.evaluations(), 26);
+  EXPECT_EQ(rhs.shape_evaluations(), 19);
 }
 
 // The velocities of the one-pass kinematics are the time derivatives of its poses: checked

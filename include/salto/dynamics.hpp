@@ -25,6 +25,11 @@ using DiveState = std::array<double, 8>;
 /// Owns its scratch workspace, so use one per thread. Per interval it sums the segments that
 /// do not move relative to B once (MassSums) and per evaluation only the moving ones; where no
 /// coordinate moves, I^-1 is computed once (A = 0 there).
+///
+/// During a move I^-1 and I^-1 A depend on time alone, and a Runge-Kutta step asks for them at
+/// repeated times (rkf78's 13 stages fall on 10 distinct times, the first of a step on the last
+/// of the one before, a rejected step retries from the same time), so the last kShapeCache
+/// times are remembered: the same time gives the same bits without summing the segments again.
 class ReducedDynamics {
  public:
   ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref);
@@ -40,8 +45,20 @@ class ReducedDynamics {
 
   double l_ref() const { return l_ref_; }
   long evaluations() const { return evaluations_; }
+  /// How often the segment sums of Theorem 2 were made (once per distinct time of a move).
+  long shape_evaluations() const { return shape_evaluations_; }
 
  private:
+  // I^-1 (J_B, 1/(kg m^2)) and I^-1 A (b_B, rad/s) at one time: Omega_B = J_B L_B - b_B
+  struct ShapeTerms {
+    double t = 0;
+    Eigen::Matrix3d J_B;
+    Eigen::Vector3d b_B;
+  };
+  static constexpr int kShapeCache = 16;
+
+  const ShapeTerms& ShapeAt(double t);
+
   const BodyModel& model_;
   const Motion& motion_;
   double l_ref_;
@@ -49,9 +66,14 @@ class ReducedDynamics {
   bool rigid_ = false;
   Eigen::Matrix3d I_inv_rigid_;
   Workspace ws_;
-  MassSums static_sums_;     // segments fixed relative to B during the interval
-  std::vector<int> moving_;  // segments that move relative to B, parents-first
+  MassSums static_sums_;                 // segments fixed relative to B during the interval
+  std::vector<int> moving_;              // segments that move relative to B, parents-first
+  std::vector<int> moving_coordinates_;  // coordinates that change during the interval
+  std::array<ShapeTerms, kShapeCache> cache_;
+  int cached_ = 0;      // valid entries of cache_
+  int cache_next_ = 0;  // entry to overwrite next
   long evaluations_ = 0;
+  long shape_evaluations_ = 0;
 };
 
 }  // namespace salto

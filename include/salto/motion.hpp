@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -97,6 +98,12 @@ class Motion {
   /// limit at t0 and the left limit at t1. A corner the same as t within kStopTolerance counts
   /// as at t. Both arrays hold num_coordinates().
   void Evaluate(double t, double* q, double* qdot, Side side = Side::kRight) const;
+
+  /// The same for the listed coordinates only: writes q[i] and qdot[i] for each i in
+  /// `coordinates` and leaves the other entries alone (the right-hand side updates only what
+  /// moves during its interval).
+  void Evaluate(double t, std::span<const int> coordinates, double* q, double* qdot,
+                Side side = Side::kRight) const;
 
   /// True when coordinate i is changing somewhere in the open interval (t0, t1), for longer
   /// than kStopTolerance at either end (as Evaluate sees it).
