@@ -16,24 +16,22 @@ ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, d
 
 void ReducedDynamics::SetInterval(double t0, double t1) {
   t1_ = t1;
-  // a segment moves relative to B when a coordinate of its own or of an ancestor moves
+  cached_ = 0;
+  cache_next_ = 0;
+  // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
+  // it or an ancestor is driven
   const int n = model_.num_segments();
-  std::vector<bool> moves(n, false);
+  std::vector<bool> driven(n, false), moves(n, false);
   for (int i = 0; i < n; ++i) {
     const Segment& s = model_.segment(i);
-    moves[i] = s.parent >= 0 && moves[s.parent];
-    for (size_t k = 0; k < s.axes.size() && !moves[i]; ++k)
-      moves[i] = motion_.MovesDuring(s.first_coordinate + static_cast<int>(k), t0, t1);
+    for (size_t k = 0; k < s.axes.size() && !driven[i]; ++k)
+      driven[i] = motion_.MovesDuring(s.first_coordinate + static_cast<int>(k), t0, t1);
+    moves[i] = driven[i] || (s.parent >= 0 && moves[s.parent]);
   }
-  moving_.clear();
-  for (int i = 0; i < n; ++i)
-    if (moves[i]) moving_.push_back(i);
   moving_coordinates_.clear();
   for (int c = 0; c < model_.num_coordinates(); ++c)
     if (motion_.MovesDuring(c, t0, t1)) moving_coordinates_.push_back(c);
-  cached_ = 0;
-  cache_next_ = 0;
-  rigid_ = moving_.empty();
+  rigid_ = moving_coordinates_.empty();
   // the whole pose at t0, and the sums of the fixed part about the CoM there
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
   if (rigid_) ws_.qdot.setZero();
@@ -47,18 +45,55 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   static_sums_.p_BoP_B = mp0.p_BoCm_B;
   for (int i = 0; i < n; ++i)
     if (!moves[i]) static_sums_.Add(model_, ws_, i);
+  // A moving segment that is not driven is welded to its parent for the interval: each driven
+  // segment carries the welded subtree below it as one composite rigid body (the pike's legs
+  // and arms are four bodies, not twelve segments), summed once here in its own frame.
+  std::vector<int> carrier(n, -1);
+  std::vector<bool> posed(n, false);  // its pose is needed: driven, or a driven one hangs below
+  for (int i = 0; i < n; ++i)
+    if (moves[i]) carrier[i] = driven[i] ? i : carrier[model_.segment(i).parent];
+  for (int i = n - 1; i >= 0; --i) {
+    if (!moves[i]) continue;
+    posed[i] = posed[i] || driven[i];
+    const int p = model_.segment(i).parent;
+    if (posed[i] && p >= 0 && moves[p]) posed[p] = true;
+  }
+  posed_.clear();
+  for (int i = 0; i < n; ++i)
+    if (posed[i]) posed_.push_back(i);
+  composites_.clear();
+  for (int r = 0; r < n; ++r) {
+    if (!driven[r]) continue;
+    MassSums welded;
+    welded.p_BoP_B = ws_.p_BoSo_B[r];
+    for (int j = r; j < n; ++j)
+      if (carrier[j] == r) welded.Add(model_, ws_, j);
+    const MassProperties body = welded.Finish();
+    const Eigen::Matrix3d R_SB = ws_.R_BS[r].transpose();
+    Composite c;
+    c.segment = r;
+    c.mass = body.mass;
+    c.p_SoCm_S = R_SB * (body.p_BoCm_B - ws_.p_BoSo_B[r]);
+    c.I_Cm_S = R_SB * body.I_Cm_B * R_SB.transpose();
+    composites_.push_back(c);
+  }
 }
 
 const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   for (int k = 0; k < cached_; ++k)
     if (cache_[k].t == t) return cache_[k];
-  // only the moving coordinates and segments: the others keep the values of SetInterval
+  // only the moving coordinates and the posed segments: the others keep the values of
+  // SetInterval
   motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
                    t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
+  for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
   MassSums sums = static_sums_;
-  for (int i : moving_) {
-    UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
-    sums.Add(model_, ws_, i);
+  for (const Composite& c : composites_) {
+    const int r = c.segment;
+    const Eigen::Vector3d r_SoCm_B = ws_.R_BS[r] * c.p_SoCm_S;
+    sums.AddBody(c.mass, ws_.R_BS[r] * c.I_Cm_S * ws_.R_BS[r].transpose(),
+                 ws_.p_BoSo_B[r] + r_SoCm_B, ws_.v_BoSo_B[r] + ws_.w_BS_B[r].cross(r_SoCm_B),
+                 ws_.w_BS_B[r]);
   }
   const MassProperties mp = sums.Finish();
   ++shape_evaluations_;

@@ -53,14 +53,18 @@ void ComputeSegmentKinematics(const BodyModel& model, const double* q, const dou
 
 void MassSums::Add(const BodyModel& model, const Workspace& ws, int i) {
   const Segment& s = model.segment(i);
-  const Eigen::Vector3d r = ws.p_BoScm_B[i] - p_BoP_B;
-  const Eigen::Vector3d& v = ws.v_BoScm_B[i];
-  const Eigen::Matrix3d I_i = ws.R_BS[i] * s.I_Scm_S * ws.R_BS[i].transpose();
-  mass += s.mass;
-  first += s.mass * r;
-  linear += s.mass * v;
-  second += I_i + s.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-  angular += s.mass * r.cross(v) + I_i * ws.w_BS_B[i];
+  AddBody(s.mass, ws.R_BS[i] * s.I_Scm_S * ws.R_BS[i].transpose(), ws.p_BoScm_B[i], ws.v_BoScm_B[i],
+          ws.w_BS_B[i]);
+}
+
+void MassSums::AddBody(double m, const Eigen::Matrix3d& I_Cm_B, const Eigen::Vector3d& p_BoCm_B,
+                       const Eigen::Vector3d& v_BoCm_B, const Eigen::Vector3d& w_B) {
+  const Eigen::Vector3d r = p_BoCm_B - p_BoP_B;
+  mass += m;
+  first += m * r;
+  linear += m * v_BoCm_B;
+  second += I_Cm_B + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  angular += m * r.cross(v_BoCm_B) + I_Cm_B * w_B;
 }
 
 void MassSums::Add(const MassSums& other) {

@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "salto/dynamics.hpp"
+#include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
 #include "support/test_dives.hpp"
 
@@ -178,14 +179,10 @@ TEST(MassProperties, SumsAboutAPointEqualTheDirectTheoremTwo) {
   }
 }
 
-// The right-hand side caches the fixed part of the body per interval: its Omega must be the one
-// of the full computation at every time of every interval.
-TEST(MassProperties, CachedRightHandSideEqualsTheFullComputation) {
-  std::mt19937_64 rng(78);
-  testing::RandomDiveOptions o;
-  o.segments = 8;
-  o.allow_linear = true;
-  const Dive dive = testing::RandomDive(rng, o);
+// The right-hand side sums the fixed part of the body once per interval and carries each
+// driven segment with the segments welded below it as one body: its Omega must be the one of
+// the full computation at every time of every interval.
+void ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   ReducedDynamics rhs(dive.body, dive.motion, 1.0);
   Workspace ws(dive.body);
   std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
@@ -203,6 +200,24 @@ TEST(MassProperties, CachedRightHandSideEqualsTheFullComputation) {
           AngularVelocity(ComputeMassProperties(dive.body, ws.q.data(), ws.qdot.data(), &ws), L);
       EXPECT_LT((rhs.Omega(x, t) - full).norm(), kFormulationTolerance * 10 * full.norm()) << t;
     }
+  }
+}
+
+TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
+  std::mt19937_64 rng(78);
+  testing::RandomDiveOptions o;
+  o.segments = 8;
+  o.allow_linear = true;
+  for (int k = 0; k < 5; ++k) ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
+}
+
+// The human examples move whole limbs at the shoulders and hips: welded forearms, hands,
+// shanks and feet ride on the driven upper arms and thighs.
+TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
+  for (const char* name : {"human_pike_two_and_half", "designed_human_1.5_somersaults_4_twists"}) {
+    SCOPED_TRACE(name);
+    ExpectFastOmegaEqualsTheFullComputation(
+        io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
   }
 }
 

@@ -23,8 +23,9 @@ using DiveState = std::array<double, 8>;
 /// Right-hand side of the ODE on one interval [t0, t1] between breakpoints:
 ///   L_B' = L_B x Omega, q_WB' = q_WB (0, Omega) / 2, phase' = L_B.Omega / l_ref.
 /// Owns its scratch workspace, so use one per thread. Per interval it sums the segments that
-/// do not move relative to B once (MassSums) and per evaluation only the moving ones; where no
-/// coordinate moves, I^-1 is computed once (A = 0 there).
+/// do not move relative to B once (MassSums) and per evaluation only the moving ones, a driven
+/// segment (one whose own joint moves) together with the segments welded below it as one rigid
+/// body; where no coordinate moves, I^-1 is computed once (A = 0 there).
 ///
 /// During a move I^-1 and I^-1 A depend on time alone, and a Runge-Kutta step asks for them at
 /// repeated times (rkf78's 13 stages fall on 10 distinct times, the first of a step on the last
@@ -66,8 +67,16 @@ class ReducedDynamics {
   bool rigid_ = false;
   Eigen::Matrix3d I_inv_rigid_;
   Workspace ws_;
-  MassSums static_sums_;                 // segments fixed relative to B during the interval
-  std::vector<int> moving_;              // segments that move relative to B, parents-first
+  MassSums static_sums_;  // segments fixed relative to B during the interval
+  // a driven segment with the segments welded below it for the interval, in its frame S
+  struct Composite {
+    int segment = 0;
+    double mass = 0;                                     // kg
+    Eigen::Vector3d p_SoCm_S = Eigen::Vector3d::Zero();  // m
+    Eigen::Matrix3d I_Cm_S = Eigen::Matrix3d::Zero();    // kg m^2, about its CoM
+  };
+  std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
+  std::vector<Composite> composites_;
   std::vector<int> moving_coordinates_;  // coordinates that change during the interval
   std::array<ShapeTerms, kShapeCache> cache_;
   int cached_ = 0;      // valid entries of cache_

@@ -57,6 +57,11 @@ struct MassSums {
 
   /// Adds segment i with its kinematics in `ws`.
   void Add(const BodyModel& model, const Workspace& ws, int i);
+  /// Adds one rigid body of mass m (kg) with inertia I_Cm_B about its centre of mass (kg m^2, in
+  /// B), centre of mass p_BoCm_B (m) moving at v_BoCm_B (m/s) and angular velocity w_B (rad/s)
+  /// relative to B.
+  void AddBody(double m, const Eigen::Matrix3d& I_Cm_B, const Eigen::Vector3d& p_BoCm_B,
+               const Eigen::Vector3d& v_BoCm_B, const Eigen::Vector3d& w_B);
   /// Adds another set summed about the same point.
   void Add(const MassSums& other);
   /// Theorem 2 from the sums: CoM c = P + first / mass, I = second - mass (|d|^2 1 - d d^T) with
