@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace salto {
 
@@ -58,10 +60,12 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     const int p = model_.segment(i).parent;
     if (posed[i] && p >= 0 && moves[p]) posed[p] = true;
   }
-  posed_.clear();
+  // a posed segment needs its kinematics each evaluation unless it is swung (below)
+  std::vector<bool> carries_posed(n, false);
   for (int i = 0; i < n; ++i)
-    if (posed[i]) posed_.push_back(i);
+    if (posed[i] && model_.segment(i).parent >= 0) carries_posed[model_.segment(i).parent] = true;
   composites_.clear();
+  swung_.clear();
   for (int r = 0; r < n; ++r) {
     if (!driven[r]) continue;
     MassSums welded;
@@ -75,8 +79,69 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     c.mass = body.mass;
     c.p_SoCm_S = R_SB * (body.p_BoCm_B - ws_.p_BoSo_B[r]);
     c.I_Cm_S = R_SB * body.I_Cm_B * R_SB.transpose();
-    composites_.push_back(c);
+    const Segment& s = model_.segment(r);
+    int swinging = -1, count = 0;
+    for (size_t k = 0; k < s.axes.size(); ++k) {
+      const int q = s.first_coordinate + static_cast<int>(k);
+      if (motion_.MovesDuring(q, t0, t1)) {
+        swinging = q;
+        ++count;
+      }
+    }
+    if (count == 1 && !moves[s.parent] && !carries_posed[r]) {
+      swung_.push_back(Swing(c, swinging));
+      posed[r] = false;
+    } else {
+      composites_.push_back(c);
+    }
   }
+  posed_.clear();
+  for (int i = 0; i < n; ++i)
+    if (posed[i]) posed_.push_back(i);
+}
+
+void ReducedDynamics::AddComposite(const Composite& c, MassSums* sums) const {
+  const int r = c.segment;
+  const Eigen::Vector3d r_SoCm_B = ws_.R_BS[r] * c.p_SoCm_S;
+  sums->AddBody(c.mass, ws_.R_BS[r] * c.I_Cm_S * ws_.R_BS[r].transpose(),
+                ws_.p_BoSo_B[r] + r_SoCm_B, ws_.v_BoSo_B[r] + ws_.w_BS_B[r].cross(r_SoCm_B),
+                ws_.w_BS_B[r]);
+}
+
+ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordinate) {
+  // Five equally spaced angles determine a trigonometric polynomial of degree 2 exactly: the
+  // discrete Fourier transform of the terms there (at unit rate) gives its coefficients.
+  SwungBody b;
+  b.coordinate = coordinate;
+  b.mass = c.mass;
+  for (int k = 0; k < 5; ++k) {
+    b.first[k].setZero();
+    b.linear[k].setZero();
+    b.angular[k].setZero();
+    b.second[k].setZero();
+  }
+  const double q0 = ws_.q[coordinate], qdot0 = ws_.qdot[coordinate];
+  for (int j = 0; j < 5; ++j) {
+    const double theta = 2 * std::numbers::pi * j / 5;
+    ws_.q[coordinate] = theta;
+    ws_.qdot[coordinate] = 1;
+    UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
+    MassSums term;
+    term.p_BoP_B = static_sums_.p_BoP_B;
+    AddComposite(c, &term);
+    const double w[5] = {0.2, 0.4 * std::cos(theta), 0.4 * std::sin(theta),
+                         0.4 * std::cos(2 * theta), 0.4 * std::sin(2 * theta)};
+    for (int k = 0; k < 5; ++k) {
+      b.first[k] += w[k] * term.first;
+      b.linear[k] += w[k] * term.linear;
+      b.angular[k] += w[k] * term.angular;
+      b.second[k] += w[k] * term.second;
+    }
+  }
+  ws_.q[coordinate] = q0;
+  ws_.qdot[coordinate] = qdot0;
+  UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
+  return b;
 }
 
 const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
@@ -88,12 +153,21 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
                    t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
   for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
   MassSums sums = static_sums_;
-  for (const Composite& c : composites_) {
-    const int r = c.segment;
-    const Eigen::Vector3d r_SoCm_B = ws_.R_BS[r] * c.p_SoCm_S;
-    sums.AddBody(c.mass, ws_.R_BS[r] * c.I_Cm_S * ws_.R_BS[r].transpose(),
-                 ws_.p_BoSo_B[r] + r_SoCm_B, ws_.v_BoSo_B[r] + ws_.w_BS_B[r].cross(r_SoCm_B),
-                 ws_.w_BS_B[r]);
+  for (const Composite& c : composites_) AddComposite(c, &sums);
+  for (const SwungBody& b : swung_) {
+    const double q = ws_.q[b.coordinate], qdot = ws_.qdot[b.coordinate];
+    const double c = std::cos(q), s = std::sin(q);
+    const double basis[5] = {1, c, s, c * c - s * s, 2 * s * c};
+    sums.mass += b.mass;
+    Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 5; ++k) {
+      sums.first += basis[k] * b.first[k];
+      sums.second += basis[k] * b.second[k];
+      linear += basis[k] * b.linear[k];
+      angular += basis[k] * b.angular[k];
+    }
+    sums.linear += qdot * linear;
+    sums.angular += qdot * angular;
   }
   const MassProperties mp = sums.Finish();
   ++shape_evaluations_;

@@ -182,7 +182,9 @@ TEST(MassProperties, SumsAboutAPointEqualTheDirectTheoremTwo) {
 // The right-hand side sums the fixed part of the body once per interval and carries each
 // driven segment with the segments welded below it as one body: its Omega must be the one of
 // the full computation at every time of every interval.
-void ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
+// Returns how many intervals used composites with kinematics and swung bodies.
+std::pair<int, int> ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
+  int composite = 0, swung = 0;
   ReducedDynamics rhs(dive.body, dive.motion, 1.0);
   Workspace ws(dive.body);
   std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
@@ -192,6 +194,8 @@ void ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   DiveState x{L.x(), L.y(), L.z(), 1, 0, 0, 0, 0};
   for (size_t k = 0; k + 1 < b.size(); ++k) {
     rhs.SetInterval(b[k], b[k + 1]);
+    composite += rhs.num_composites() > 0;
+    swung += rhs.num_swung_bodies() > 0;
     for (double f : {0.0, 0.3, 0.7, 1.0}) {
       const double t = b[k] + f * (b[k + 1] - b[k]);
       dive.motion.Evaluate(t, ws.q.data(), ws.qdot.data(),
@@ -201,6 +205,7 @@ void ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
       EXPECT_LT((rhs.Omega(x, t) - full).norm(), kFormulationTolerance * 10 * full.norm()) << t;
     }
   }
+  return {composite, swung};
 }
 
 TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
@@ -208,7 +213,14 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
   testing::RandomDiveOptions o;
   o.segments = 8;
   o.allow_linear = true;
-  for (int k = 0; k < 5; ++k) ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
+  int composite = 0, swung = 0;
+  for (int k = 0; k < 5; ++k) {
+    const auto [c, s] = ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
+    composite += c;
+    swung += s;
+  }
+  EXPECT_GT(composite, 0);  // both paths were taken
+  EXPECT_GT(swung, 0);
 }
 
 // The human examples move whole limbs at the shoulders and hips: welded forearms, hands,
@@ -216,8 +228,9 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
 TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
   for (const char* name : {"human_pike_two_and_half", "designed_human_1.5_somersaults_4_twists"}) {
     SCOPED_TRACE(name);
-    ExpectFastOmegaEqualsTheFullComputation(
+    const auto counts = ExpectFastOmegaEqualsTheFullComputation(
         io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
+    EXPECT_GT(counts.second, 0);  // the limbs swing at the shoulders and hips
   }
 }
 

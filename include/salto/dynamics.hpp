@@ -25,7 +25,10 @@ using DiveState = std::array<double, 8>;
 /// Owns its scratch workspace, so use one per thread. Per interval it sums the segments that
 /// do not move relative to B once (MassSums) and per evaluation only the moving ones, a driven
 /// segment (one whose own joint moves) together with the segments welded below it as one rigid
-/// body; where no coordinate moves, I^-1 is computed once (A = 0 there).
+/// body; where no coordinate moves, I^-1 is computed once (A = 0 there). A body swung by a
+/// single moving coordinate from a parent fixed in B (an arm at the shoulder, a leg at the hip)
+/// costs a few multiply-adds: its terms are trigonometric polynomials in that angle, fitted
+/// exactly per interval.
 ///
 /// During a move I^-1 and I^-1 A depend on time alone, and a Runge-Kutta step asks for them at
 /// repeated times (rkf78's 13 stages fall on 10 distinct times, the first of a step on the last
@@ -46,6 +49,10 @@ class ReducedDynamics {
 
   double l_ref() const { return l_ref_; }
   long evaluations() const { return evaluations_; }
+  /// Bodies of the current interval summed as composites with their own kinematics, and as
+  /// swung trigonometric polynomials (diagnostics of the fast paths).
+  int num_composites() const { return static_cast<int>(composites_.size()); }
+  int num_swung_bodies() const { return static_cast<int>(swung_.size()); }
   /// How often the segment sums of Theorem 2 were made (once per distinct time of a move).
   long shape_evaluations() const { return shape_evaluations_; }
 
@@ -75,8 +82,21 @@ class ReducedDynamics {
     Eigen::Vector3d p_SoCm_S = Eigen::Vector3d::Zero();  // m
     Eigen::Matrix3d I_Cm_S = Eigen::Matrix3d::Zero();    // kg m^2, about its CoM
   };
+  // A composite swung by one coordinate q from a parent fixed in B: its terms of the sums about
+  // the fixed point are trigonometric polynomials of degree 2 in q (a rotation enters its
+  // inertia twice), times qdot for the momenta. Coefficients of 1, cos q, sin q, cos 2q, sin 2q.
+  struct SwungBody {
+    int coordinate = 0;
+    double mass = 0;
+    std::array<Eigen::Vector3d, 5> first, linear, angular;
+    std::array<Eigen::Matrix3d, 5> second;
+  };
+  void AddComposite(const Composite& c, MassSums* sums) const;
+  SwungBody Swing(const Composite& c, int coordinate);
+
   std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
   std::vector<Composite> composites_;
+  std::vector<SwungBody> swung_;
   std::vector<int> moving_coordinates_;  // coordinates that change during the interval
   std::array<ShapeTerms, kShapeCache> cache_;
   int cached_ = 0;      // valid entries of cache_
