@@ -32,6 +32,7 @@ struct BenchArgs {
   int repeat = 200;
   double rtol = 0;
   std::string integrator;
+  bool integrate_rigid = false;
   bool json = false;
 };
 
@@ -70,6 +71,7 @@ int RunBench(const BenchArgs& a) {
   const std::optional<Integrator> integrator = IntegratorNamed(a.integrator);
   if (!integrator) throw BadInput("--integrator: no integrator is named '" + a.integrator + "'");
   o.integrator = *integrator;
+  o.closed_form_rigid = !a.integrate_rigid;
   std::string why;
   if (!o.IsValid(&why)) throw BadInput(why);
   const Dive dive = io::LoadDiveFile(a.file);
@@ -96,37 +98,41 @@ int RunBench(const BenchArgs& a) {
   const Machine m = ThisMachine();
 
   if (a.json) {
-    nlohmann::json doc = {
-        {"file", a.file},
-        {"dive", dive.name},
-        {"segments", dive.body.num_segments()},
-        {"duration", dive.duration},
-        {"integrator", a.integrator},
-        {"rtol", a.rtol},
-        {"repeat", a.repeat},
-        {"us_per_dive", median},
-        {"us_per_dive_min", fastest},
-        {"rhs_evaluations", r.diagnostics.rhs_evaluations},
-        {"steps", r.diagnostics.steps},
-        {"rejected_steps", r.diagnostics.rejected_steps},
-        {"error", error},
-        {"momentum_error", momentum_error},
-        {"reference", {{"integrator", std::string(IntegratorName(kReferenceIntegrator))},
-                       {"rtol", kReferenceRtol}}},
-        {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}}};
+    nlohmann::json doc = {{"file", a.file},
+                          {"dive", dive.name},
+                          {"segments", dive.body.num_segments()},
+                          {"duration", dive.duration},
+                          {"integrator", a.integrator},
+                          {"rtol", a.rtol},
+                          {"repeat", a.repeat},
+                          {"us_per_dive", median},
+                          {"us_per_dive_min", fastest},
+                          {"rhs_evaluations", r.diagnostics.rhs_evaluations},
+                          {"steps", r.diagnostics.steps},
+                          {"rejected_steps", r.diagnostics.rejected_steps},
+                          {"closed_form_intervals", r.diagnostics.closed_form_intervals},
+                          {"closed_form_rigid", o.closed_form_rigid},
+                          {"error", error},
+                          {"momentum_error", momentum_error},
+                          {"reference",
+                           {{"integrator", std::string(IntegratorName(kReferenceIntegrator))},
+                            {"rtol", kReferenceRtol}}},
+                          {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}}};
     doc["machine"]["load_average"] = m.load >= 0 ? nlohmann::json(m.load) : nlohmann::json();
     std::cout << doc.dump(2) << "\n";
     return kSuccess;
   }
   std::cout << fmt::format("{} ({})\n", dive.name, a.file)
             << fmt::format("integrator       {}, rtol {:g}\n", a.integrator, a.rtol)
-            << fmt::format("us_per_dive      {:.1f} (median of {} runs; fastest {:.1f})\n",
-                           median, a.repeat, fastest)
-            << fmt::format("rhs_evaluations  {} ({} steps, {} rejected)\n",
-                           r.diagnostics.rhs_evaluations, r.diagnostics.steps,
-                           r.diagnostics.rejected_steps)
-            << fmt::format("error            {:.2e} rad (final orientation against {} at rtol {:g})\n",
-                           error, IntegratorName(kReferenceIntegrator), kReferenceRtol)
+            << fmt::format("us_per_dive      {:.1f} (median of {} runs; fastest {:.1f})\n", median,
+                           a.repeat, fastest)
+            << fmt::format(
+                   "rhs_evaluations  {} ({} steps, {} rejected; {} stages in closed form)\n",
+                   r.diagnostics.rhs_evaluations, r.diagnostics.steps, r.diagnostics.rejected_steps,
+                   r.diagnostics.closed_form_intervals)
+            << fmt::format(
+                   "error            {:.2e} rad (final orientation against {} at rtol {:g})\n",
+                   error, IntegratorName(kReferenceIntegrator), kReferenceRtol)
             << fmt::format("momentum_error   {:.2e} (|L_B - L_B ref| / |L_B ref| at the end)\n",
                            momentum_error)
             << fmt::format("machine          {}, {} hardware threads, load average {}\n", m.cpu,
@@ -146,7 +152,7 @@ void RegisterBench(CLI::App& app, std::vector<Command>* commands) {
   bench->add_option("FILE", args->file, "dive file (YAML), or - for standard input")->required();
   bench->add_option("--repeat", args->repeat, "timed simulations, after one untimed (default 200)")
       ->check(WholeNumberIn(1, 1'000'000));
-  AddIntegratorOptions(bench, &args->rtol, &args->integrator);
+  AddIntegratorOptions(bench, &args->rtol, &args->integrator, &args->integrate_rigid);
   bench->add_flag("--json", args->json, "print one JSON object instead of the readable lines");
   commands->push_back({bench, [args] { return RunBench(*args); }});
 }

@@ -35,7 +35,8 @@ void RegisterBench(CLI::App& app, std::vector<Command>* commands);
 
 /// Adds --rtol (1e-15 .. 1e-2) and --integrator (a name of salto::Integrators(), listed in the
 /// help) to a command that simulates, with SimulateOptions' defaults (integrator_options.cpp).
-void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrator);
+void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrator,
+                          bool* integrate_rigid);
 
 /// A check that an option's value is a number in [lo, hi], e.g. "found '1e-20'; expected a
 /// number from 1e-15 to 0.01" (CLI::Range prints its bounds with %f: 1e-15 as 0.000000). NaN

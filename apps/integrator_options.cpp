@@ -1,5 +1,6 @@
-// --rtol and --integrator, shared by the commands that simulate (apps/command.hpp). The names
-// come from the library's table (salto::Integrators()), so a new integrator needs no edit here.
+// --rtol, --integrator and --integrate-rigid, shared by the commands that simulate
+// (apps/command.hpp). The names come from the library's table (salto::Integrators()), so a new
+// integrator needs no edit here.
 #include <fmt/format.h>
 
 #include <string>
@@ -10,7 +11,8 @@
 
 namespace salto::cli {
 
-void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrator) {
+void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrator,
+                          bool* integrate_rigid) {
   const SimulateOptions defaults;
   *rtol = defaults.rtol;
   *integrator = IntegratorName(defaults.integrator);
@@ -29,6 +31,10 @@ void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrat
     names.emplace_back(i.name);
   }
   command->add_option("--integrator", *integrator, help)->check(CLI::IsMember(names));
+  *integrate_rigid = !defaults.closed_form_rigid;
+  command->add_flag("--integrate-rigid", *integrate_rigid,
+                    "integrate the stages without moves too, instead of solving them in closed "
+                    "form (Jacobi's elliptic functions)");
 }
 
 }  // namespace salto::cli

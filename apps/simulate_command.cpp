@@ -16,6 +16,7 @@ struct SimulateArgs {
   int samples = -1;
   double rtol = SimulateOptions().rtol;
   std::string integrator = "rkf78";
+  bool integrate_rigid = false;
   bool quiet = false;
 };
 
@@ -23,6 +24,7 @@ int RunSimulate(const SimulateArgs& a) {
   SimulateOptions o;
   o.rtol = a.rtol;
   o.integrator = IntegratorNamed(a.integrator).value();  // the option checked the name
+  o.closed_form_rigid = !a.integrate_rigid;
   // a CSV needs rows: without --samples it gets 201
   o.samples = a.samples >= 0 ? a.samples : (a.csv.empty() ? 0 : 201);
   std::string why;
@@ -76,7 +78,7 @@ void RegisterSimulate(CLI::App& app, std::vector<Command>* commands) {
           : "write the 3D view: not available in this build (no npm; docs/viewer.md)");
   simulate->add_option("--samples", sim->samples, "number of evenly spaced samples, ends included")
       ->check(WholeNumberIn(0, 10'000'000));
-  AddIntegratorOptions(simulate, &sim->rtol, &sim->integrator);
+  AddIntegratorOptions(simulate, &sim->rtol, &sim->integrator, &sim->integrate_rigid);
   simulate->add_flag("--quiet,-q", sim->quiet, "print nothing on success");
   commands->push_back({simulate, [sim] { return RunSimulate(*sim); }});
 

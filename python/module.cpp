@@ -10,9 +10,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <map>
 #include <charconv>
 #include <cstdint>
+#include <map>
 
 #include "common.hpp"
 #include "salto/batch.hpp"
@@ -80,6 +80,7 @@ py::dict ResultDict(const Dive& dive, const SimulationResult& r) {
   diagnostics["steps"] = r.diagnostics.steps;
   diagnostics["rejected_steps"] = r.diagnostics.rejected_steps;
   diagnostics["rhs_evaluations"] = r.diagnostics.rhs_evaluations;
+  diagnostics["closed_form_intervals"] = r.diagnostics.closed_form_intervals;
   const auto& s = r.samples;
   const size_t n = s.t.size();
   py::dict samples;
@@ -126,8 +127,9 @@ py::dict TopDict(const theory::EulerTopOrbit& o) {
 }
 
 SimulateOptions MakeSimulateOptions(int samples, double rtol, const std::string& integrator,
-                                    long max_steps) {
+                                    long max_steps, bool integrate_rigid) {
   SimulateOptions o;
+  o.closed_form_rigid = !integrate_rigid;
   o.samples = samples;
   o.rtol = rtol;
   o.max_steps = max_steps;
@@ -309,8 +311,8 @@ PYBIND11_MODULE(_salto, m) {
           "Dive.")
       .def(
           "with_move_times",
-          [](const salto::Dive& d, const std::map<std::string, std::vector<std::pair<double, double>>>&
-                                       times) {
+          [](const salto::Dive& d,
+             const std::map<std::string, std::vector<std::pair<double, double>>>& times) {
             // the same dive with new (at, duration) for the moves of the named coordinates
             std::vector<salto::CoordinateMotionSpec> specs = d.motion.specs();
             for (const auto& [name, moves] : times) {
@@ -370,8 +372,9 @@ PYBIND11_MODULE(_salto, m) {
   m.def(
       "_simulate",
       [](const salto::Dive& dive, int samples, double rtol, const std::string& integrator,
-         long max_steps) {
-        const salto::SimulateOptions o = MakeSimulateOptions(samples, rtol, integrator, max_steps);
+         long max_steps, bool integrate_rigid) {
+        const salto::SimulateOptions o =
+            MakeSimulateOptions(samples, rtol, integrator, max_steps, integrate_rigid);
         salto::SimulationResult r;
         {
           py::gil_scoped_release release;  // long runs let other Python threads go on
@@ -381,12 +384,14 @@ PYBIND11_MODULE(_salto, m) {
         return py::make_tuple(d, std::move(r));
       },
       py::arg("dive"), py::arg("samples"), py::arg("rtol"), py::arg("integrator"),
-      py::arg("max_steps"));
+      py::arg("max_steps"), py::arg("integrate_rigid") = false);
   m.def(
       "_simulate_many",
       [](const std::vector<const salto::Dive*>& given, int samples, double rtol,
-         const std::string& integrator, long max_steps, int threads, py::object progress) {
-        const salto::SimulateOptions o = MakeSimulateOptions(samples, rtol, integrator, max_steps);
+         const std::string& integrator, long max_steps, int threads, py::object progress,
+         bool integrate_rigid) {
+        const salto::SimulateOptions o =
+            MakeSimulateOptions(samples, rtol, integrator, max_steps, integrate_rigid);
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         std::vector<salto::Dive> dives;
         dives.reserve(given.size());
@@ -403,13 +408,15 @@ PYBIND11_MODULE(_salto, m) {
         return out;
       },
       py::arg("dives"), py::arg("samples"), py::arg("rtol"), py::arg("integrator"),
-      py::arg("max_steps"), py::arg("threads"), py::arg("progress"));
+      py::arg("max_steps"), py::arg("threads"), py::arg("progress"),
+      py::arg("integrate_rigid") = false);
   m.def(
       "_simulate_many_final",
       [](const std::vector<const salto::Dive*>& given, double rtol, const std::string& integrator,
-         long max_steps, int threads, py::object progress) {
+         long max_steps, int threads, py::object progress, bool integrate_rigid) {
         // the final states only, as arrays: for batches of millions of dives
-        const salto::SimulateOptions o = MakeSimulateOptions(0, rtol, integrator, max_steps);
+        const salto::SimulateOptions o =
+            MakeSimulateOptions(0, rtol, integrator, max_steps, integrate_rigid);
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         std::vector<salto::Dive> dives;
         dives.reserve(given.size());
@@ -453,7 +460,7 @@ PYBIND11_MODULE(_salto, m) {
         return out;
       },
       py::arg("dives"), py::arg("rtol"), py::arg("integrator"), py::arg("max_steps"),
-      py::arg("threads"), py::arg("progress"));
+      py::arg("threads"), py::arg("progress"), py::arg("integrate_rigid") = false);
   m.def(
       "segment_frames",
       [](const salto::Dive& dive, double t, const Eigen::Vector4d& q_wxyz) {

@@ -40,6 +40,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   ComputeSegmentKinematics(model_, ws_.q.data(), ws_.qdot.data(), &ws_);
   const MassProperties mp0 = SumMassProperties(model_, ws_);
   if (rigid_) {
+    I_rigid_ = mp0.I_Cm_B;
     I_inv_rigid_ = mp0.I_Cm_B.inverse();
     return;
   }

@@ -21,9 +21,12 @@ Eigen::Matrix3d MomentumFrame(const Eigen::Vector3d& l_W) {
 }
 
 BodyAngles SomersaultTiltTwist(const Eigen::Matrix3d& R_WpW, const Eigen::Quaterniond& q_WB) {
+  return SomersaultTiltTwist(R_WpW * q_WB.toRotationMatrix());
+}
+
+BodyAngles SomersaultTiltTwist(const Eigen::Matrix3d& R) {
   // R = R_y(s) R_x(t) R_z(w) has R(1,2) = -sin t, R(1,0) = cos t sin w, R(1,1) = cos t cos w,
   // R(0,2) = sin s cos t, R(2,2) = cos s cos t.
-  const Eigen::Matrix3d R = R_WpW * q_WB.toRotationMatrix();
   BodyAngles a;
   a.tilt = std::asin(std::clamp(-R(1, 2), -1.0, 1.0));
   a.twist = std::atan2(R(1, 0), R(1, 1));

@@ -10,8 +10,10 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "salto/dynamics.hpp"
+#include "salto/free_rotation.hpp"
 
 namespace salto {
 namespace {
@@ -82,7 +84,13 @@ class Driver {
       for (double p : pieces) {
         system_.SetInterval(a, p);
         rate_ = -1;
-        Integrate(x, a, p, dt);
+        std::optional<FreeRotation> exact;
+        if (options_.closed_form_rigid && system_.interval_is_rigid())
+          exact = FreeRotation::Make(system_.rigid_inertia(), MomentumOf(x, l_ref));
+        if (exact)
+          Propagate(*exact, x, a, p);
+        else
+          Integrate(x, a, p, dt);
         a = p;
       }
       t = b;
@@ -136,6 +144,72 @@ class Driver {
       Accept(x_old, t_old, x, t);
       rate_ = QuaternionOf(x_old).angularDistance(QuaternionOf(x)) / (t - t_old);
     }
+  }
+
+  // Advances x over the rigid interval [t0, t1] in closed form. The angles are followed through
+  // evenly spaced sub-samples of L_B, where tilt and twist and the somersault less the turn
+  // about l_W depend on L_B alone: R_W'B(t) = R_y(Turn(t)) R_W'B(t0) Lift(L_B(t)). Sub-samples
+  // are 8 or more per period of L_B and, like the integrator's steps, close enough that the body
+  // turns at most max_step_angle between them.
+  void Propagate(const FreeRotation& f, DiveState& x, double t0, double t1) {
+    const double T = t1 - t0;
+    const double want =
+        std::max({1.0, 8 * T / f.period(), T * f.max_rate() / options_.max_step_angle});
+    if (want > static_cast<double>(options_.max_steps))
+      throw SimulationError("more than " + std::to_string(options_.max_steps) +
+                            " integration steps; loosen rtol or shorten the flight");
+    const long n = static_cast<long>(std::ceil(want));
+    const double dt = T / n, l_ref = system_.l_ref();
+    const Eigen::Quaterniond q0 = QuaternionOf(x).normalized();
+    const Eigen::Matrix3d R_WpB0 = R_WpW_ * q0.toRotationMatrix();
+    BodyAngles lift = angles_;  // of R_W'B0 Lift(L_B(t)), unwrapped; Lift(L_B(t0)) = 1
+    FreeRotation::Stepper sub = f.Steps(0, dt);
+    // the angles at time s in the sub-sample after `lift`, for unwrapping the exact ones there
+    auto near = [&](double s) {
+      BodyAngles a = lift;
+      a.somersault += f.Turn(s);
+      return a;
+    };
+    for (long k = 1; k <= n; ++k) {
+      const double tk = k == n ? t1 : t0 + k * dt;
+      while (next_sample_ < sample_times_.size() && sample_times_[next_sample_] <= tk) {
+        const double ts = sample_times_[next_sample_];
+        Eigen::Vector3d L;
+        Eigen::Quaterniond q;
+        f.At(ts - t0, &L, &q);
+        const BodyAngles a = near(ts - t0);
+        EmitSamplesAt(ts, StateOf(L, q0 * q, x[7] + 2 * f.energy() * (ts - t0) / l_ref), &a);
+      }
+      if (k == n) break;
+      sub.Next();
+      const BodyAngles raw = SomersaultTiltTwist(R_WpB0 * f.Lift(sub.momentum()));
+      lift.somersault = Unwrap(lift.somersault, raw.somersault);
+      lift.twist = Unwrap(lift.twist, raw.twist);
+      lift.tilt = raw.tilt;
+      result_.max_tilt = std::max(result_.max_tilt, std::abs(raw.tilt));
+    }
+    Eigen::Vector3d L;
+    Eigen::Quaterniond q;
+    f.At(T, &L, &q);
+    const BodyAngles a = near(T);
+    x = StateOf(L, q0 * q, x[7] + 2 * f.energy() * T / l_ref);
+    for (double v : x)
+      if (!std::isfinite(v))
+        throw SimulationError("the state is not finite at t = " + std::to_string(t1) + " s");
+    const Eigen::Quaterniond q1 = QuaternionOf(x);
+    if (l0_ > 0)
+      result_.diagnostics.momentum_drift =
+          std::max(result_.diagnostics.momentum_drift, (q1 * L - l_W0_).norm() / l0_);
+    angles_ = Follow(a, q1);
+    result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
+    ++result_.diagnostics.closed_form_intervals;
+  }
+
+  DiveState StateOf(const Eigen::Vector3d& L_B, const Eigen::Quaterniond& q_WB,
+                    double phase) const {
+    const Eigen::Quaterniond q = q_WB.normalized();
+    const double l_ref = system_.l_ref();
+    return {L_B.x() / l_ref, L_B.y() / l_ref, L_B.z() / l_ref, q.w(), q.x(), q.y(), q.z(), phase};
   }
 
   void Accept(const DiveState& x_old, double t_old, DiveState& x, double t) {

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <numbers>
 
+#include "salto/io/dive_file.hpp"
 #include "salto/mass_properties.hpp"
 #include "support/test_dives.hpp"
 
@@ -39,6 +41,7 @@ TEST(Simulate, KeepsTheMomentumVectorFixedInSpaceOverAHundredTwists) {
   // L_B' = L_B x Omega is orthogonal to L_B and the 8th-order steps err mostly along the orbit
   o.rtol = 1e-13;
   o.project_invariants = false;
+  o.closed_form_rigid = false;  // the integrator itself, over ~5600 steps
   const SimulationResult r = Simulate(dive, o);
   EXPECT_GT(std::abs(r.twists()), 99.5);
   EXPECT_LT(std::abs(r.L_B.norm() / 60 - 1), 1e-12);
@@ -180,6 +183,71 @@ TEST(Simulate, OptionsAreValidated) {
   o = {};
   o.samples = -1;
   EXPECT_FALSE(o.IsValid(&why));
+}
+
+// The stages without moves in closed form (FreeRotation) against integrating them, on every
+// shipped example at a tight tolerance: the same dive to the integrator's accuracy, with the
+// angles followed through the same number of turns and the samples in those stages alike.
+TEST(Simulate, ClosedFormRigidStagesAgreeWithIntegratingThem) {
+  int examples = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SALTO_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++examples;
+    const Dive dive = io::LoadDiveFile(entry.path().string());
+    SimulateOptions o;
+    o.rtol = 1e-13;
+    o.samples = 97;
+    const SimulationResult exact = Simulate(dive, o);
+    o.closed_form_rigid = false;
+    const SimulationResult integrated = Simulate(dive, o);
+    EXPECT_GT(exact.diagnostics.closed_form_intervals, 0);
+    EXPECT_EQ(integrated.diagnostics.closed_form_intervals, 0);
+    EXPECT_LT(exact.diagnostics.rhs_evaluations, integrated.diagnostics.rhs_evaluations);
+    // rkf78 at 1e-13 ends within ~1e-11 rad of the exact flow (docs/performance.md)
+    const double l = dive.L0_B.norm();
+    EXPECT_LT(exact.q_WB.angularDistance(integrated.q_WB), 1e-10);
+    EXPECT_LT((exact.L_B - integrated.L_B).norm(), 1e-10 * l);
+    EXPECT_NEAR(exact.angles.somersault, integrated.angles.somersault, 1e-9);
+    EXPECT_NEAR(exact.angles.twist, integrated.angles.twist, 1e-9);
+    EXPECT_NEAR(exact.dynamic_phase, integrated.dynamic_phase, 1e-9);
+    EXPECT_LT(exact.diagnostics.momentum_drift, 1e-10);
+    // the largest tilt is taken over different sample points (sub-samples or steps)
+    EXPECT_NEAR(exact.max_tilt, integrated.max_tilt, 2e-3);
+    ASSERT_EQ(exact.intervals.size(), integrated.intervals.size());
+    for (size_t i = 0; i < exact.intervals.size(); ++i) {
+      EXPECT_NEAR(exact.intervals[i].mean_energy, integrated.intervals[i].mean_energy,
+                  1e-9 * integrated.intervals[i].mean_energy);
+      EXPECT_NEAR(exact.intervals[i].angles_end.twist, integrated.intervals[i].angles_end.twist,
+                  1e-9);
+    }
+    ASSERT_EQ(exact.samples.t.size(), integrated.samples.t.size());
+    for (size_t k = 0; k < exact.samples.t.size(); ++k) {
+      EXPECT_LT(exact.samples.q_WB[k].angularDistance(integrated.samples.q_WB[k]), 1e-9) << k;
+      EXPECT_NEAR(exact.samples.angles[k].somersault, integrated.samples.angles[k].somersault, 1e-9)
+          << k;
+      EXPECT_NEAR(exact.samples.angles[k].twist, integrated.samples.angles[k].twist, 1e-9) << k;
+    }
+  }
+  EXPECT_GE(examples, 10);
+}
+
+// A rigid body twisting a hundred times in closed form: the turns are all counted (the
+// sub-samples are close enough for the angles to unwrap) and the end agrees with integrating.
+TEST(Simulate, ClosedFormCountsEveryTurnOfALongRigidFlight) {
+  const Dive dive = testing::RigidBodyDive(kDiverInertia, TiltedMomentum(60, 8), 86.0);
+  SimulateOptions o;
+  o.rtol = 1e-13;
+  const SimulationResult exact = Simulate(dive, o);
+  o.closed_form_rigid = false;
+  const SimulationResult integrated = Simulate(dive, o);
+  EXPECT_EQ(exact.diagnostics.closed_form_intervals, 1);
+  EXPECT_EQ(exact.diagnostics.rhs_evaluations, 0);
+  EXPECT_GT(std::abs(exact.twists()), 99);
+  EXPECT_NEAR(exact.twists(), integrated.twists(), 1e-7);
+  EXPECT_NEAR(exact.somersaults(), integrated.somersaults(), 1e-7);
+  EXPECT_LT(exact.q_WB.angularDistance(integrated.q_WB), 1e-8);
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ class ReducedDynamics {
   /// Restricts evaluation to [t0, t1]: at t1 the motion's left limit is used.
   void SetInterval(double t0, double t1);
   bool interval_is_rigid() const { return rigid_; }
+  /// I about the CoM in B during a rigid interval, kg m^2.
+  const Eigen::Matrix3d& rigid_inertia() const { return I_rigid_; }
 
   void operator()(const DiveState& x, DiveState& dxdt, double t);
 
@@ -72,7 +74,7 @@ class ReducedDynamics {
   double l_ref_;
   double t1_ = 0;
   bool rigid_ = false;
-  Eigen::Matrix3d I_inv_rigid_;
+  Eigen::Matrix3d I_rigid_, I_inv_rigid_;
   Workspace ws_;
   MassSums static_sums_;  // segments fixed relative to B during the interval
   // a driven segment with the segments welded below it for the interval, in its frame S

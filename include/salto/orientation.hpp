@@ -21,6 +21,8 @@ Eigen::Matrix3d MomentumFrame(const Eigen::Vector3d& l_W);
 /// Decomposes R_W'B = R_W'W R_WB = R_y(somersault) R_x(tilt) R_z(twist), with tilt in
 /// [-pi/2, pi/2]. q_WB maps body to space vectors; R_W'W from MomentumFrame.
 BodyAngles SomersaultTiltTwist(const Eigen::Matrix3d& R_WpW, const Eigen::Quaterniond& q_WB);
+/// The same from R_W'B itself.
+BodyAngles SomersaultTiltTwist(const Eigen::Matrix3d& R_WpB);
 
 /// The angle equal to `raw` modulo 2 pi that lies closest to `previous` (rad).
 double Unwrap(double previous, double raw);

@@ -50,6 +50,10 @@ struct SimulateOptions {
   double max_step_angle = 0.5;
   /// Guard against runaway input: the simulation fails beyond this many steps.
   long max_steps = 20'000'000;
+  /// Solve the stages without moves in closed form (FreeRotation: Jacobi's elliptic functions,
+  /// exact to rounding) instead of integrating them; where the closed form declines (the
+  /// separatrix and its neighbourhood, a spherical body) the integrator takes over.
+  bool closed_form_rigid = true;
   /// After every step, restore |L_B| and |q_WB| = 1 by scaling (a projection method, Hairer,
   /// Lubich & Wanner, Geometric Numerical Integration, IV.4); off only to study the raw method.
   bool project_invariants = true;
@@ -80,7 +84,8 @@ struct Diagnostics {
   double norm_defect = 0;     ///< max per-step | |L_B| - l | / l before projection
   long steps = 0;             ///< accepted steps
   long rejected_steps = 0;
-  long rhs_evaluations = 0;  ///< including those for samples
+  long rhs_evaluations = 0;        ///< including those for samples
+  long closed_form_intervals = 0;  ///< stages without moves solved in closed form
 };
 
 struct SimulationResult {

@@ -161,14 +161,16 @@ def _result(pair):
 MAX_STEPS = _salto.DEFAULT_MAX_STEPS  # the library's step limit (SimulateOptions::max_steps)
 
 
-def simulate(dive, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MAX_STEPS):
+def simulate(dive, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MAX_STEPS,
+             integrate_rigid=False):
     """Simulate a Dive (or a dive file's path) as `salto simulate` does.
 
     samples: N evenly spaced samples from take-off to entry, both included (0: none; they never
     change the final state). rtol: local error tolerance per step, 1e-15 .. 1e-2. integrator:
     "rkf78" (Runge-Kutta-Fehlberg 7(8), the default), "cash_karp54", "dopri5" or
     "bulirsch_stoer" (docs/performance.md compares them). max_steps: accepted plus rejected
-    steps before SimulationError.
+    steps before SimulationError. integrate_rigid: integrate the stages without moves too
+    instead of solving them in closed form (`--integrate-rigid`).
 
     Returns a result with the fields of the JSON (docs/results.md): dive, final (time,
     quaternion q_WB [w, x, y, z], angular_momentum_body L_B, somersaults and twists in turns,
@@ -177,11 +179,11 @@ def simulate(dive, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MAX_STEP
     simulated. The GIL is released while it runs.
     """
     return _result(_salto._simulate(_dive(dive), int(samples), float(rtol), integrator,
-                                    int(max_steps)))
+                                    int(max_steps), bool(integrate_rigid)))
 
 
 def simulate_many(dives, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MAX_STEPS,
-                  threads=0, progress=None, final_only=False):
+                  threads=0, progress=None, final_only=False, integrate_rigid=False):
     """Simulate many dives on `threads` threads (0: one per core); result k belongs to
     dives[k] and is the same, bit for bit, as simulate(dives[k], ...) for every thread count.
 
@@ -202,9 +204,10 @@ def simulate_many(dives, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MA
         return _wrap(_run_with_progress(progress, "simulate", lambda callback:
                                         _salto._simulate_many_final(
                                             dives, float(rtol), integrator, int(max_steps),
-                                            int(threads), callback)))
+                                            int(threads), callback, bool(integrate_rigid))))
     pairs = _run_with_progress(progress, "simulate", lambda callback: _salto._simulate_many(
-        dives, int(samples), float(rtol), integrator, int(max_steps), int(threads), callback))
+        dives, int(samples), float(rtol), integrator, int(max_steps), int(threads), callback,
+        bool(integrate_rigid)))
     return [_result(p) for p in pairs]
 
 

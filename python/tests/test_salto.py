@@ -43,6 +43,23 @@ def test_every_example_matches_the_command_line_exactly(name):
     assert r.diagnostics.rhs_evaluations == doc["diagnostics"]["rhs_evaluations"]
 
 
+def test_integrate_rigid_matches_the_command_line_and_the_closed_form():
+    path = os.path.join(EXAMPLES, "one_arm_1.5_somersaults_2_twists.yaml")
+    integrated = salto.simulate(path, rtol=1e-13, integrate_rigid=True)
+    doc = cli_json(path, "--rtol", "1e-13", "--integrate-rigid")
+    assert list(integrated.final.quaternion) == doc["final"]["quaternion"]
+    assert integrated.diagnostics.closed_form_intervals == 0
+    assert doc["diagnostics"]["closed_form_intervals"] == 0
+    assert doc["options"]["closed_form_rigid"] is False
+    exact = salto.simulate(path, rtol=1e-13)
+    assert exact.diagnostics.closed_form_intervals >= 1  # the twisting stage; the last may be near
+    # the separatrix of the middle axis, where the closed form declines
+    assert exact.diagnostics.rhs_evaluations < integrated.diagnostics.rhs_evaluations
+    assert abs(exact.final.twists - integrated.final.twists) < 1e-10
+    many = salto.simulate_many([path], rtol=1e-13, integrate_rigid=True, final_only=True)
+    assert list(many.quaternion[0]) == list(integrated.final.quaternion)
+
+
 def test_default_dive_is_three_twists_and_keeps_its_momentum():
     r = salto.simulate(os.path.join(EXAMPLES, "default.yaml"), samples=101)
     assert abs(r.final.twists - 3.0) < 1e-6

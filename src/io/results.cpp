@@ -51,10 +51,11 @@ std::string ResultJson(const Dive& dive, const SimulationResult& r, const Simula
                         {"norm_defect", d.norm_defect},
                         {"steps", d.steps},
                         {"rejected_steps", d.rejected_steps},
-                        {"rhs_evaluations", d.rhs_evaluations}};
-  doc["options"] = {
-      {"rtol", o.rtol},
-      {"integrator", IntegratorName(o.integrator)}};
+                        {"rhs_evaluations", d.rhs_evaluations},
+                        {"closed_form_intervals", d.closed_form_intervals}};
+  doc["options"] = {{"rtol", o.rtol},
+                    {"integrator", IntegratorName(o.integrator)},
+                    {"closed_form_rigid", o.closed_form_rigid}};
   if (!r.samples.t.empty()) {
     json t = json::array(), L = json::array(), q = json::array(), s = json::array(),
          tilt = json::array(), w = json::array();
@@ -118,8 +119,10 @@ std::string BriefReport(const Dive& dive, const SimulationResult& r) {
                        iv.angles_end.somersault / kTurn, iv.angles_end.twist / kTurn);
   }
   const Diagnostics& d = r.diagnostics;
-  out += fmt::format("  steps {} (rejected {}), rhs evaluations {}, momentum drift {:.2e}\n",
-                     d.steps, d.rejected_steps, d.rhs_evaluations, d.momentum_drift);
+  out += fmt::format(
+      "  steps {} (rejected {}), rhs evaluations {}, stages in closed form {}, momentum drift "
+      "{:.2e}\n",
+      d.steps, d.rejected_steps, d.rhs_evaluations, d.closed_form_intervals, d.momentum_drift);
   return out;
 }
 
