@@ -155,9 +155,15 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
   MassSums sums = static_sums_;
   for (const Composite& c : composites_) AddComposite(c, &sums);
+  // limbs often move together (both arms, both legs): the same angle needs one sine and cosine
+  double q_last = NAN, c = 1, s = 0;
   for (const SwungBody& b : swung_) {
     const double q = ws_.q[b.coordinate], qdot = ws_.qdot[b.coordinate];
-    const double c = std::cos(q), s = std::sin(q);
+    if (q != q_last) {
+      c = std::cos(q);
+      s = std::sin(q);
+      q_last = q;
+    }
     const double basis[5] = {1, c, s, c * c - s * s, 2 * s * c};
     sums.mass += b.mass;
     Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
