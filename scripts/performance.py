@@ -103,10 +103,27 @@ def integrators(salto):
     return [n.strip() for n in m.group(1).split(",") if n.strip()]
 
 
-def bench(salto, path, integrator, rtol, repeat):
+def bench(salto, path, integrator, rtol, repeat, *extra):
     out = run([salto, "bench", str(path), "--json", "--repeat", str(repeat),
-               "--integrator", integrator, "--rtol", f"{rtol:.3g}"])
+               "--integrator", integrator, "--rtol", f"{rtol:.3g}", *extra])
     return json.loads(out)
+
+
+def closed_form_section(salto, examples, default_name, repeat):
+    """Each example at the defaults with the stages without moves in closed form and integrated."""
+    rows = []
+    for path in examples:
+        exact = bench(salto, path, default_name, 1e-10, repeat)
+        integrated = bench(salto, path, default_name, 1e-10, repeat, "--integrate-rigid")
+        rows.append([f"`{path.stem}` ({exact['segments']})",
+                     f"{fmt_us(exact['us_per_dive'])}, {fmt_n(exact['rhs_evaluations'])}, "
+                     f"{sci(exact['error'])} rad",
+                     f"{fmt_us(integrated['us_per_dive'])}, {fmt_n(integrated['rhs_evaluations'])}, "
+                     f"{sci(integrated['error'])} rad",
+                     f"{exact['closed_form_intervals']}",
+                     f"{integrated['us_per_dive'] / exact['us_per_dive']:.2f}"])
+    return table(["dive (segments)", "closed form: time, rhs evaluations, error",
+                  "integrated (`--integrate-rigid`)", "stages in closed form", "speed-up"], rows)
 
 
 def sweep(salto, examples, names, repeat):
@@ -368,7 +385,8 @@ against Simbody, threads against one thread) are the numbers to compare.
 
 ## What is measured, and how
 
-- `salto bench FILE [--rtol X] [--integrator NAME] [--repeat N] [--json]` (`docs/cli.md`) runs
+- `salto bench FILE [--rtol X] [--integrator NAME] [--integrate-rigid] [--repeat N] [--json]`
+  (`docs/cli.md`) runs
   one dive N times and prints the median wall time per dive `us_per_dive`, the right-hand-side
   evaluations `rhs_evaluations` and `error`, the angle (rad) of the final orientation from a
   reference run with rkf78 at rtol 1e-14 (its own error is 1e-13 .. 2e-12 rad, from runs at
@@ -392,7 +410,9 @@ where measured. Dashed lines: 1e-8 and 1e-10 rad.
 
 ![work-precision diagram](images/work_precision.png)
 
-Where a curve turns vertical at loose tolerances, the step size is capped by `max_step_angle` (0.5
+Stages without moves are solved in closed form whatever the integrator (next sections), so the
+diagram compares the integrators where they integrate: the moves, and the stages the closed form
+declines. Where a curve turns vertical at loose tolerances, the step size is capped by `max_step_angle` (0.5
 rad of body rotation per step, so that angles unwrap), not by the error control: the evaluations
 stop falling while the error still grows.
 
@@ -406,13 +426,34 @@ Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive, wal
 
 {simulate_table}
 
+## Stages without moves in closed form
+
+Between moves the body is rigid and salto solves the Euler top exactly (`FreeRotation`,
+`include/salto/free_rotation.hpp`): L_B by Jacobi's elliptic functions, the turn about l_W by
+Legendre's incomplete integral of the third kind (Boost.Math, in double precision), the angles
+followed through sub-samples that Jacobi's addition theorems advance for a few multiply-adds each
+(8 or more per period of L_B, and no more than `max_step_angle` of body rotation apart, as the
+integrator's steps are). Near the separatrix of the middle axis (1 - k^2 < 1e-4, where Jacobi's
+functions of the modulus k lose digits), for a spherical body and at rest the integrator takes
+over: the last stage of most of these dives, after the arms return the momentum to the
+somersault axis, is such a stage. The table: each example at rtol 1e-10, median wall time of
+{repeat} runs, right-hand-side evaluations and final error, with the closed form (the default)
+and with `--integrate-rigid`.
+
+{closed_form_table}
+
 ## Cost of one right-hand-side evaluation
 
 {rhs_table}
 
-The cost of an evaluation grows linearly with the segment count (one pass out, one in). During
-intervals without moves the inertia is constant and is inverted once per interval, so those
-evaluations cost a few tens of nanoseconds whatever the body.
+The cost of an evaluation grows linearly with the segment count (one pass out, one in; the
+benchmark's tree moves every joint, so each segment is posed on every evaluation). In a real dive
+far fewer bodies are summed: the segments that do not move relative to the root are summed once
+per interval, a moving segment carries the segments welded below it as one composite body, and a
+limb swung by one coordinate from a fixed parent (an arm at the shoulder, a leg at the hip) is a
+trigonometric polynomial of degree 2 in its angle, fitted exactly per interval. Integrators ask
+for the shape terms I^-1 and I^-1 A at repeated times (rkf78's 13 stages lie on 10), and the last
+16 are remembered.
 
 ## salto against Simbody at equal final accuracy
 
@@ -437,21 +478,28 @@ never finishes, so it is left out.
 ## Targets
 
 The performance issue asks for salto to be at least 1000 times faster than Simbody at equal final
-accuracy{target_status}, and for the one-armed 1.5-somersault dive
-(`one_arm_1.5_somersaults_2_twists`) to take at most 30 us{speed_status}.
+accuracy{target_status}; for a 15-segment human dive to take at most 150 us{human_status}; and for
+the one-armed 1.5-somersault dive (`one_arm_1.5_somersaults_2_twists`) to take at most 30
+us{speed_status}.
 
-Where the time goes (perf on that dive, 2026-12-12): ~60 % in the right-hand side during the two
-0.25 s arm moves (joint rotations, the segment sums of Theorem 2, the 3x3 solve: ~120 ns per
-evaluation for ~400 evaluations), the rest in the rigid stages (~590 cheap evaluations, where the
-twisting stage alone takes 37 of the 68 steps) and in the stepper. The step-angle cap does not
-bind at rtol 1e-10, and since the same session it costs no extra evaluation per step. What was
-tried and measured: Chebyshev interpolation of I^-1(t) and I^-1 A(t) per moving stage (they
-depend on time alone) needs more segment sums to fit (~65 per stage at degree 64, ~550 per dive at
-degree 16 with splitting) than the integration itself makes, so it was dropped; no integrator of
-Boost.Odeint beats rkf78 (the diagram above). What would reach 30 us: the rigid stages in closed
-form (L_B by Jacobi elliptic functions, the rotation about l by the incomplete elliptic integral
-of the third kind, both in Boost.Math; the theory/euler_top closed forms are the start), which
-removes ~60 % of the evaluations, plus a leaner moving-stage right-hand side.
+What made the difference (2026-12-12, each step measured on the one-arm and human pike dives):
+remembering the shape terms at repeated stage times (78 -> 68 us and 288 -> 220 us), composite
+bodies for welded subtrees (pike 220 -> 125 us), swung limbs as trigonometric polynomials (one-arm
+70 -> 62 us, pike 125 -> 82 us), the closed form between moves (one-arm 62 -> 47 us), one sine
+and cosine for limbs at the same angle (pike 77 -> 71 us). Where the one-arm dive's time goes now
+(perf): about three quarters in the two 0.25 s arm moves, ~290 shape evaluations of ~80 ns (two
+sine-cosine pairs, the trigonometric sums, the 3x3 inverse) and ~450 right-hand-side evaluations
+with the rkf78 algebra (~30 ns each); the closed-form stage costs a few microseconds.
+
+Tried and measured, not kept: Chebyshev interpolation of I^-1(t) and I^-1 A(t) per moving stage
+(more segment sums to fit than the integration makes); Boost.Odeint's variable-order
+Adams-Bashforth-Moulton (as many evaluations as rkf78 here, three times the time); Gustafsson's
+PI step-size controller (no rejections, but more steps for a smaller error: no gain at rtol
+1e-10); Hairer's starting-step estimate (fewer evaluations, no faster); `-march=native` (5 %).
+Verner's 9(8) pair was not tried: its 16 stages fall on 15 distinct times, so it would make more
+shape evaluations per step than rkf78's 9. What would still help: an explicit Runge-Kutta method
+with few distinct stage times (the shape terms cost more than the rest of an evaluation), or
+fewer distinct times through dense output, and the moves' sine-cosine pairs by recurrences.
 """
 
 
@@ -517,6 +565,9 @@ def main():
         progress("Google Benchmark: ScanThreads, BatchThreads")
         threads_runs = google_benchmark(salto_bench, "ScanThreads|BatchThreads", min_time)
 
+    progress("closed form against integrating the stages without moves")
+    closed_form_table = closed_form_section(salto, examples, "rkf78", repeat)
+
     wp_text, wp_summary, winners = work_precision_section(points, names)
     default_note = ""
     default_name = names[0] if names else None
@@ -541,7 +592,14 @@ def main():
         target_status = (f": met on every dive and target measured here (the smallest ratio is "
                          f"{worst:.0f})" if worst >= 1000 else
                          f": not met on every dive measured here (the smallest ratio is {worst:.0f})")
-    speed_status = ""
+    speed_status, human_status = "", ""
+    humans = [(b["cpu_time"], b["name"].split("/")[1]) for b in sims
+              if segments.get(b["name"].split("/")[1], (0,))[0] in (14, 15)]
+    if humans:
+        worst_us, worst_name = max(humans)
+        human_status = (f" (here at most {fmt_us(worst_us)} of CPU, `{worst_name}`, over the "
+                        f"{len(humans)} human examples: "
+                        + ("met" if worst_us <= 150 else "not met on every one") + ")")
     for b in sims:
         if b["name"].split("/")[1] == "one_arm_1.5_somersaults_2_twists":
             speed_status = f" (here {fmt_us(b['cpu_time'])} of CPU per dive at the defaults)"
@@ -553,7 +611,8 @@ def main():
         default_note=default_note, simulate_table=simulate_table, rhs_table=rhs_table,
         simbody_table=simbody_table, simbody_summary=simbody_summary,
         threads_table=threads_section(threads_runs), target_status=target_status,
-        speed_status=speed_status)
+        speed_status=speed_status, human_status=human_status,
+        closed_form_table=closed_form_table)
     Path(args.out).write_text(reflow(page).rstrip() + "\n")
     if args.raw:  # every measured number, for whoever wants to replot
         Path(args.raw).write_text(json.dumps(
