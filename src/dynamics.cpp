@@ -31,9 +31,16 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     moves[i] = driven[i] || (s.parent >= 0 && moves[s.parent]);
   }
   moving_coordinates_.clear();
-  for (int c = 0; c < model_.num_coordinates(); ++c)
-    if (motion_.MovesDuring(c, t0, t1)) moving_coordinates_.push_back(c);
-  rigid_ = moving_coordinates_.empty();
+  moves_.clear();
+  for (int c = 0; c < model_.num_coordinates(); ++c) {
+    if (!motion_.MovesDuring(c, t0, t1)) continue;
+    // a move spans the interval: its formula directly; measured angles through the motion
+    if (const std::optional<MovePiece> piece = motion_.MoveDuring(c, t0, t1))
+      moves_.emplace_back(c, *piece);
+    else
+      moving_coordinates_.push_back(c);
+  }
+  rigid_ = moving_coordinates_.empty() && moves_.empty();
   // the whole pose at t0, and the sums of the fixed part about the CoM there
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
   if (rigid_) ws_.qdot.setZero();
@@ -150,8 +157,10 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
     if (cache_[k].t == t) return cache_[k];
   // only the moving coordinates and the posed segments: the others keep the values of
   // SetInterval
-  motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
-                   t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
+  for (const auto& [c, piece] : moves_) piece.Evaluate(t, &ws_.q[c], &ws_.qdot[c]);
+  if (!moving_coordinates_.empty())
+    motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
+                     t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
   for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
   MassSums sums = static_sums_;
   for (const Composite& c : composites_) AddComposite(c, &sums);

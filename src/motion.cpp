@@ -54,6 +54,14 @@ std::string Num(double x) {
 
 }  // namespace
 
+void MovePiece::Evaluate(double t, double* q, double* qdot) const {
+  double f, df;
+  ProfileShape(profile, std::clamp((t - at) / duration, 0.0, 1.0), &f, &df);
+  const double span = to - from;
+  *q = from + span * f;
+  *qdot = span * df / duration;
+}
+
 Motion::~Motion() = default;
 
 Motion Motion::Build(const BodyModel& model, const std::vector<CoordinateMotionSpec>& specs) {
@@ -144,11 +152,7 @@ void Motion::EvaluateTrack(const Track& track, double t, Side side, double* q, d
       angle = m.to;
       continue;
     }
-    double f, df;
-    ProfileShape(m.profile, std::clamp((t - m.at) / m.duration, 0.0, 1.0), &f, &df);
-    const double span = m.to - track.move_start_angle[k];
-    *q = track.move_start_angle[k] + span * f;
-    *qdot = span * df / m.duration;
+    MovePiece{m.at, m.duration, track.move_start_angle[k], m.to, m.profile}.Evaluate(t, q, qdot);
     return;
   }
   *q = angle;
@@ -163,6 +167,18 @@ void Motion::Evaluate(double t, double* q, double* qdot, Side side) const {
 void Motion::Evaluate(double t, std::span<const int> coordinates, double* q, double* qdot,
                       Side side) const {
   for (int i : coordinates) EvaluateTrack(per_coordinate_[i], t, side, &q[i], &qdot[i]);
+}
+
+std::optional<MovePiece> Motion::MoveDuring(int i, double t0, double t1) const {
+  const Track& track = per_coordinate_[i];
+  if (track.spline) return std::nullopt;
+  for (size_t k = 0; k < track.moves.size(); ++k) {
+    const Move& m = track.moves[k];
+    // as MovesDuring; between breakpoints such a move spans the whole interval
+    if (Before(m.at, t1) && Before(t0, m.at + m.duration) && m.to != track.move_start_angle[k])
+      return MovePiece{m.at, m.duration, track.move_start_angle[k], m.to, m.profile};
+  }
+  return std::nullopt;
 }
 
 bool Motion::MovesDuring(int i, double t0, double t1) const {

@@ -131,6 +131,42 @@ TEST(Motion, RejectsBadMoves) {
 
 // A not-a-knot cubic spline reproduces any cubic polynomial exactly, so measured angles taken
 // from a cubic must come back with their exact value and derivative (to rounding).
+// Between consecutive breakpoints, the move spanning the interval evaluates exactly as the
+// motion does there, one-sided rates at the ends included; not moving or measured: no piece.
+TEST(Motion, TheMoveDuringAnIntervalIsTheMotionThere) {
+  const BodyModel body = TwoSegments();
+  CoordinateMotionSpec measured;
+  measured.coordinate = "b";
+  measured.sampled = true;
+  measured.samples = {{0.2, 0.5, 0.9}, {0.0, 0.4, 0.1}};
+  const Motion m = Motion::Build(
+      body, {Moves("a", 0.3,
+                   {{0.1, 0.3, 1.0, Profile::kCosine}, {0.4, 0.2, -0.5, Profile::kLinear},
+                    {0.8, 0.4, 0.2, Profile::kQuintic}}),
+             measured});
+  std::vector<double> b = m.Breakpoints(0, 1.5);
+  b.insert(b.begin(), 0.0);
+  b.push_back(1.5);
+  int pieces = 0;
+  for (size_t k = 0; k + 1 < b.size(); ++k) {
+    const double t0 = b[k], t1 = b[k + 1];
+    const std::optional<MovePiece> piece = m.MoveDuring(0, t0, t1);
+    EXPECT_EQ(piece.has_value(), m.MovesDuring(0, t0, t1)) << t0;
+    EXPECT_FALSE(m.MoveDuring(1, t0, t1));  // measured angles
+    if (!piece) continue;
+    ++pieces;
+    for (double f : {0.0, 0.25, 0.5, 0.9, 1.0}) {
+      const double t = t0 + f * (t1 - t0);
+      double q[2], v[2], pq, pv;
+      m.Evaluate(t, q, v, f == 1.0 ? Motion::Side::kLeft : Motion::Side::kRight);
+      piece->Evaluate(t, &pq, &pv);
+      EXPECT_EQ(pq, q[0]) << t;
+      EXPECT_EQ(pv, v[0]) << t;
+    }
+  }
+  EXPECT_EQ(pieces, 5);  // three moves, two of them split by the ends of the table
+}
+
 TEST(Motion, MeasuredAnglesReproduceACubicExactly) {
   const BodyModel body = TwoSegments();
   auto f = [](double t) { return 0.3 - 1.2 * t + 2.5 * t * t - 0.7 * t * t * t; };

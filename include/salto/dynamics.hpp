@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "salto/body.hpp"
@@ -99,7 +100,8 @@ class ReducedDynamics {
   std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
   std::vector<Composite> composites_;
   std::vector<SwungBody> swung_;
-  std::vector<int> moving_coordinates_;  // coordinates that change during the interval
+  std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
+  std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
   std::array<ShapeTerms, kShapeCache> cache_;
   int cached_ = 0;      // valid entries of cache_
   int cache_next_ = 0;  // entry to overwrite next

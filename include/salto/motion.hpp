@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,17 @@ struct Move {
   double duration = 0;
   double to = 0;
   Profile profile = Profile::kCosine;
+};
+
+/// One move of a coordinate as a function of time: from `from` (rad) at `at` (s) to `to` at
+/// `at + duration`.
+struct MovePiece {
+  double at = 0, duration = 1, from = 0, to = 0;
+  Profile profile = Profile::kCosine;
+
+  /// Angle (rad) and rate (rad/s) at time t, with s = (t - at) / duration clamped to [0, 1]
+  /// (at the ends, the rates inside the move).
+  void Evaluate(double t, double* q, double* qdot) const;
 };
 
 /// Measured angles of one coordinate (motion capture, digitised video): strictly increasing
@@ -104,6 +116,12 @@ class Motion {
   /// moves during its interval).
   void Evaluate(double t, std::span<const int> coordinates, double* q, double* qdot,
                 Side side = Side::kRight) const;
+
+  /// The move of coordinate i that spans [t0, t1], for an interval between consecutive
+  /// breakpoints during which the coordinate moves (MovesDuring): Evaluate of that piece is
+  /// Evaluate of the motion on the interval, with the one-sided rates inside it. nullopt when the
+  /// coordinate follows measured angles or does not move then.
+  std::optional<MovePiece> MoveDuring(int i, double t0, double t1) const;
 
   /// True when coordinate i is changing somewhere in the open interval (t0, t1), for longer
   /// than kStopTolerance at either end (as Evaluate sees it).
