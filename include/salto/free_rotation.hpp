@@ -2,6 +2,9 @@
 // and the rotation about the fixed momentum axis by Legendre's incomplete elliptic integral of
 // the third kind (Landau & Lifshitz, Mechanics, section 37; the paper's Euler top of Lemmas 4
 // and 5 between moves). Simulate uses it for the stages of a dive in which no coordinate moves.
+// It belongs to the simulator, not to salto::theory, and calls no theory code; the tests that
+// hold theory against simulation integrate those stages (SimulateOptions::closed_form_rigid =
+// false), so that each closed form is still checked against a numerical integration (DESIGN.md).
 #pragma once
 
 #include <Eigen/Core>
