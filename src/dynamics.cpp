@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace salto {
@@ -14,11 +15,13 @@ Eigen::Vector3d AngularVelocity(const MassProperties& mp, const Eigen::Vector3d&
 }
 
 ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref)
-    : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {}
+    : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
+  cache_t_.fill(NAN);
+}
 
 void ReducedDynamics::SetInterval(double t0, double t1) {
   t1_ = t1;
-  cached_ = 0;
+  cache_t_.fill(NAN);
   cache_next_ = 0;
   // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
   // it or an ancestor is driven
@@ -41,6 +44,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
       moving_coordinates_.push_back(c);
   }
   rigid_ = moving_coordinates_.empty() && moves_.empty();
+  common_.reset();
   // the whole pose at t0, and the sums of the fixed part about the CoM there
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
   if (rigid_) ws_.qdot.setZero();
@@ -106,6 +110,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   posed_.clear();
   for (int i = 0; i < n; ++i)
     if (posed[i]) posed_.push_back(i);
+  common_ = FitCommonAngle();
 }
 
 void ReducedDynamics::AddComposite(const Composite& c, MassSums* sums) const {
@@ -152,9 +157,92 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
   return b;
 }
 
+void ReducedDynamics::AddSwung(const SwungBody& b, double c, double s, double qdot,
+                               MassSums* sums) {
+  const double basis[5] = {1, c, s, c * c - s * s, 2 * s * c};
+  sums->mass += b.mass;
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 5; ++k) {
+    sums->first += basis[k] * b.first[k];
+    sums->second += basis[k] * b.second[k];
+    linear += basis[k] * b.linear[k];
+    angular += basis[k] * b.angular[k];
+  }
+  sums->linear += qdot * linear;
+  sums->angular += qdot * angular;
+}
+
+std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
+  if (swung_.empty() || !composites_.empty() || !moving_coordinates_.empty() ||
+      moves_.size() != swung_.size())
+    return std::nullopt;
+  // each swung coordinate's move, and its sign against the first
+  std::vector<std::pair<double, double>> from_sign;  // q at the move's start (rad), sigma
+  const MovePiece* first = nullptr;
+  for (const SwungBody& b : swung_) {
+    const MovePiece* piece = nullptr;
+    for (const auto& [c, p] : moves_)
+      if (c == b.coordinate) piece = &p;
+    if (!piece) return std::nullopt;
+    if (!first) first = piece;
+    // spans written in degrees differ in the last bits once converted: an angle off by a few
+    // rounding errors is a rounding error
+    const double span = piece->to - piece->from, span0 = first->to - first->from;
+    const double sigma = span * span0 < 0 ? -1.0 : 1.0;
+    if (piece->at != first->at || piece->duration != first->duration ||
+        piece->profile != first->profile ||
+        !(std::abs(span - sigma * span0) <=
+          4 * std::numeric_limits<double>::epsilon() * std::abs(span0)))
+      return std::nullopt;
+    from_sign.emplace_back(piece->from, sigma);
+  }
+  CommonAngle fit;
+  fit.u = *first;
+  fit.u.from = 0;
+  fit.u.to = first->to - first->from;
+  fit.terms.setZero();
+  // five equally spaced u at unit rate, as in Swing
+  for (int j = 0; j < 5; ++j) {
+    const double theta = 2 * std::numbers::pi * j / 5;
+    MassSums sums = static_sums_;
+    for (size_t i = 0; i < swung_.size(); ++i) {
+      const auto [from, sigma] = from_sign[i];
+      const double q = from + sigma * theta;
+      AddSwung(swung_[i], std::cos(q), std::sin(q), sigma, &sums);
+    }
+    const MassProperties mp = sums.Finish();
+    const Eigen::Matrix3d& I = mp.I_Cm_B;
+    Eigen::Matrix<double, 9, 1> v;
+    v << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2), mp.A_B;
+    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * std::cos(theta), 0.4 * std::sin(theta),
+                                        0.4 * std::cos(2 * theta), 0.4 * std::sin(2 * theta));
+    fit.terms += v * w;
+  }
+  return fit;
+}
+
 const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
-  for (int k = 0; k < cached_; ++k)
-    if (cache_[k].t == t) return cache_[k];
+  // a fixed-length scan without early exit, which the compiler vectorises
+  int hit = -1;
+  for (int k = 0; k < kShapeCache; ++k)
+    if (cache_t_[k] == t) hit = k;
+  if (hit >= 0) return cache_[hit];
+  ShapeTerms& entry = cache_[cache_next_];
+  cache_t_[cache_next_] = t;
+  cache_next_ = (cache_next_ + 1) % kShapeCache;
+  ++shape_evaluations_;
+  if (common_) {
+    double u, udot;
+    common_->u.Evaluate(t, &u, &udot);
+    const double c = std::cos(u), s = std::sin(u);
+    const Eigen::Matrix<double, 5, 1> basis(1, c, s, c * c - s * s, 2 * s * c);
+    const Eigen::Matrix<double, 9, 1> v = common_->terms * basis;
+    Eigen::Matrix3d I;
+    I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    entry.J_B = I.inverse();
+    entry.b_B = entry.J_B * (udot * v.tail<3>());
+    return entry;
+  }
   // only the moving coordinates and the posed segments: the others keep the values of
   // SetInterval
   for (const auto& [c, piece] : moves_) piece.Evaluate(t, &ws_.q[c], &ws_.qdot[c]);
@@ -167,30 +255,15 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   // limbs often move together (both arms, both legs): the same angle needs one sine and cosine
   double q_last = NAN, c = 1, s = 0;
   for (const SwungBody& b : swung_) {
-    const double q = ws_.q[b.coordinate], qdot = ws_.qdot[b.coordinate];
+    const double q = ws_.q[b.coordinate];
     if (q != q_last) {
       c = std::cos(q);
       s = std::sin(q);
       q_last = q;
     }
-    const double basis[5] = {1, c, s, c * c - s * s, 2 * s * c};
-    sums.mass += b.mass;
-    Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 5; ++k) {
-      sums.first += basis[k] * b.first[k];
-      sums.second += basis[k] * b.second[k];
-      linear += basis[k] * b.linear[k];
-      angular += basis[k] * b.angular[k];
-    }
-    sums.linear += qdot * linear;
-    sums.angular += qdot * angular;
+    AddSwung(b, c, s, ws_.qdot[b.coordinate], &sums);
   }
   const MassProperties mp = sums.Finish();
-  ++shape_evaluations_;
-  ShapeTerms& entry = cache_[cache_next_];
-  cache_next_ = (cache_next_ + 1) % kShapeCache;
-  cached_ = std::min(cached_ + 1, kShapeCache);
-  entry.t = t;
   entry.J_B = mp.I_Cm_B.inverse();
   entry.b_B = entry.J_B * mp.A_B;
   return entry;

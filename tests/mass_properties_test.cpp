@@ -182,9 +182,12 @@ TEST(MassProperties, SumsAboutAPointEqualTheDirectTheoremTwo) {
 // The right-hand side sums the fixed part of the body once per interval and carries each
 // driven segment with the segments welded below it as one body: its Omega must be the one of
 // the full computation at every time of every interval.
-// Returns how many intervals used composites with kinematics and swung bodies.
-std::pair<int, int> ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
-  int composite = 0, swung = 0;
+// Returns how many intervals used composites with kinematics, swung bodies and one common angle.
+struct FastPaths {
+  int composite = 0, swung = 0, common = 0;
+};
+FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
+  FastPaths used;
   ReducedDynamics rhs(dive.body, dive.motion, 1.0);
   Workspace ws(dive.body);
   std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
@@ -194,8 +197,9 @@ std::pair<int, int> ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   DiveState x{L.x(), L.y(), L.z(), 1, 0, 0, 0, 0};
   for (size_t k = 0; k + 1 < b.size(); ++k) {
     rhs.SetInterval(b[k], b[k + 1]);
-    composite += rhs.num_composites() > 0;
-    swung += rhs.num_swung_bodies() > 0;
+    used.composite += rhs.num_composites() > 0;
+    used.swung += rhs.num_swung_bodies() > 0;
+    used.common += rhs.common_angle();
     for (double f : {0.0, 0.3, 0.7, 1.0}) {
       const double t = b[k] + f * (b[k + 1] - b[k]);
       dive.motion.Evaluate(t, ws.q.data(), ws.qdot.data(),
@@ -205,7 +209,7 @@ std::pair<int, int> ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
       EXPECT_LT((rhs.Omega(x, t) - full).norm(), kFormulationTolerance * 10 * full.norm()) << t;
     }
   }
-  return {composite, swung};
+  return used;
 }
 
 TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
@@ -213,14 +217,16 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
   testing::RandomDiveOptions o;
   o.segments = 8;
   o.allow_linear = true;
-  int composite = 0, swung = 0;
+  FastPaths used;
   for (int k = 0; k < 5; ++k) {
-    const auto [c, s] = ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
-    composite += c;
-    swung += s;
+    const FastPaths u = ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
+    used.composite += u.composite;
+    used.swung += u.swung;
+    used.common += u.common;
   }
-  EXPECT_GT(composite, 0);  // both paths were taken
-  EXPECT_GT(swung, 0);
+  EXPECT_GT(used.composite, 0);  // every path was taken
+  EXPECT_GT(used.swung, 0);
+  EXPECT_GT(used.common, 0);
 }
 
 // The human examples move whole limbs at the shoulders and hips: welded forearms, hands,
@@ -230,8 +236,40 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
     SCOPED_TRACE(name);
     const auto counts = ExpectFastOmegaEqualsTheFullComputation(
         io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
-    EXPECT_GT(counts.second, 0);  // the limbs swing at the shoulders and hips
+    EXPECT_GT(counts.swung, 0);  // the limbs swing at the shoulders and hips
   }
+}
+
+// Limbs swung by moves of the same timing and profile whose spans agree up to sign (the
+// one-armed diver; both arms as mirror images) share one angle u, and the whole body's I and
+// A / u' are fitted as polynomials in it; other moves together do not.
+TEST(MassProperties, LimbsSwungAlikeShareOneCommonAngle) {
+  const FastPaths one_arm = ExpectFastOmegaEqualsTheFullComputation(io::LoadDiveFile(
+      std::string(SALTO_SOURCE_DIR) + "/examples/one_arm_1.5_somersaults_2_twists.yaml"));
+  EXPECT_EQ(one_arm.common, 2);  // the arm's two moves
+  auto arms = [](const std::string& left_to, const std::string& right_to,
+                 const std::string& right_profile) {
+    const std::string text =
+        "body: {preset: human}\n"
+        "motion:\n"
+        "  left_shoulder_abduction:\n"
+        "    start_deg: 10\n"
+        "    moves: [{at: 0.1, duration: 0.3, to_deg: " +
+        left_to +
+        ", profile: cosine}]\n"
+        "  right_shoulder_abduction:\n"
+        "    start_deg: -30\n"
+        "    moves: [{at: 0.1, duration: 0.3, to_deg: " +
+        right_to + ", profile: " + right_profile +
+        "}]\n"
+        "takeoff: {angular_momentum: [5, 60, -3]}\n"
+        "duration: 0.6\n";
+    return io::ParseDive(text, "arms.yaml");
+  };
+  EXPECT_EQ(ExpectFastOmegaEqualsTheFullComputation(arms("170", "-190", "cosine")).common, 1);
+  EXPECT_EQ(ExpectFastOmegaEqualsTheFullComputation(arms("170", "130", "cosine")).common, 1);
+  EXPECT_EQ(ExpectFastOmegaEqualsTheFullComputation(arms("170", "100", "cosine")).common, 0);
+  EXPECT_EQ(ExpectFastOmegaEqualsTheFullComputation(arms("170", "130", "quintic")).common, 0);
 }
 
 // The right-hand side remembers I^-1 and I^-1 A at the last times it was asked for: a repeated

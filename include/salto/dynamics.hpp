@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -56,13 +57,14 @@ class ReducedDynamics {
   /// swung trigonometric polynomials (diagnostics of the fast paths).
   int num_composites() const { return static_cast<int>(composites_.size()); }
   int num_swung_bodies() const { return static_cast<int>(swung_.size()); }
+  /// True when the current interval's shape terms come from one common angle (below).
+  bool common_angle() const { return common_.has_value(); }
   /// How often the segment sums of Theorem 2 were made (once per distinct time of a move).
   long shape_evaluations() const { return shape_evaluations_; }
 
  private:
   // I^-1 (J_B, 1/(kg m^2)) and I^-1 A (b_B, rad/s) at one time: Omega_B = J_B L_B - b_B
   struct ShapeTerms {
-    double t = 0;
     Eigen::Matrix3d J_B;
     Eigen::Vector3d b_B;
   };
@@ -94,16 +96,35 @@ class ReducedDynamics {
     std::array<Eigen::Vector3d, 5> first, linear, angular;
     std::array<Eigen::Matrix3d, 5> second;
   };
+  // Every moving coordinate of the interval swings one body, with moves of the same timing and
+  // profile whose spans agree up to sign: q_i(t) = q_i(start of move) + sigma_i u(t). Then the
+  // whole body's I about its CoM and A / u' are trigonometric polynomials of degree 2 in u (its
+  // CoM terms are products of two of degree 1), fitted once per interval, and an evaluation is
+  // one sine and cosine, 60 multiply-adds and a 3x3 inverse (the one-armed diver, both arms
+  // swung as mirror images).
+  struct CommonAngle {
+    MovePiece u;  // the move of u, from 0 to its span
+    // columns: coefficients of 1, cos u, sin u, cos 2u, sin 2u; rows: I_Cm_B (kg m^2) xx, yy, zz,
+    // xy, xz, yz, then A_B / u' (kg m^2) x, y, z. One matrix, so that Eigen vectorises the sum.
+    Eigen::Matrix<double, 9, 5> terms;
+  };
   void AddComposite(const Composite& c, MassSums* sums) const;
   SwungBody Swing(const Composite& c, int coordinate);
+  // Adds a swung body at angle q (cos q, sin q given) and rate qdot.
+  static void AddSwung(const SwungBody& b, double c, double s, double qdot, MassSums* sums);
+  // The fit of CommonAngle when this interval allows it (after swung_ and moves_ are made).
+  std::optional<CommonAngle> FitCommonAngle();
 
   std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
   std::vector<Composite> composites_;
   std::vector<SwungBody> swung_;
   std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
   std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
+  std::optional<CommonAngle> common_;
+  // times (s) and terms remembered, apart so that a lookup compares contiguous times; NaN marks
+  // a free entry (it equals no time)
+  std::array<double, kShapeCache> cache_t_;
   std::array<ShapeTerms, kShapeCache> cache_;
-  int cached_ = 0;      // valid entries of cache_
   int cache_next_ = 0;  // entry to overwrite next
   long evaluations_ = 0;
   long shape_evaluations_ = 0;
