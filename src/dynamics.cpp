@@ -52,7 +52,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   const MassProperties mp0 = SumMassProperties(model_, ws_);
   if (rigid_) {
     I_rigid_ = mp0.I_Cm_B;
-    I_inv_rigid_ = mp0.I_Cm_B.inverse();
+    J_rigid_ = l_ref_ * mp0.I_Cm_B.inverse();
     return;
   }
   static_sums_ = MassSums();
@@ -78,6 +78,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     if (posed[i] && model_.segment(i).parent >= 0) carries_posed[model_.segment(i).parent] = true;
   composites_.clear();
   swung_.clear();
+  swung_mass_ = 0;
   for (int r = 0; r < n; ++r) {
     if (!driven[r]) continue;
     MassSums welded;
@@ -102,6 +103,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     }
     if (count == 1 && !moves[s.parent] && !carries_posed[r]) {
       swung_.push_back(Swing(c, swinging));
+      swung_mass_ += c.mass;
       posed[r] = false;
     } else {
       composites_.push_back(c);
@@ -127,29 +129,24 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
   SwungBody b;
   b.coordinate = coordinate;
   b.mass = c.mass;
-  for (int k = 0; k < 5; ++k) {
-    b.first[k].setZero();
-    b.linear[k].setZero();
-    b.angular[k].setZero();
-    b.second[k].setZero();
-  }
+  b.terms.setZero();
   const double q0 = ws_.q[coordinate], qdot0 = ws_.qdot[coordinate];
   for (int j = 0; j < 5; ++j) {
     const double theta = 2 * std::numbers::pi * j / 5;
+    const double ct = std::cos(theta), st = std::sin(theta);
     ws_.q[coordinate] = theta;
     ws_.qdot[coordinate] = 1;
     UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
     MassSums term;
     term.p_BoP_B = static_sums_.p_BoP_B;
     AddComposite(c, &term);
-    const double w[5] = {0.2, 0.4 * std::cos(theta), 0.4 * std::sin(theta),
-                         0.4 * std::cos(2 * theta), 0.4 * std::sin(2 * theta)};
-    for (int k = 0; k < 5; ++k) {
-      b.first[k] += w[k] * term.first;
-      b.linear[k] += w[k] * term.linear;
-      b.angular[k] += w[k] * term.angular;
-      b.second[k] += w[k] * term.second;
-    }
+    const Eigen::Matrix3d& S = term.second;
+    SwungTerms v;
+    v << term.first, S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2), term.linear,
+        term.angular;
+    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * ct, 0.4 * st, 0.4 * (ct * ct - st * st),
+                                        0.8 * st * ct);
+    b.terms += v * w;
   }
   ws_.q[coordinate] = q0;
   ws_.qdot[coordinate] = qdot0;
@@ -158,18 +155,21 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
 }
 
 void ReducedDynamics::AddSwung(const SwungBody& b, double c, double s, double qdot,
-                               MassSums* sums) {
-  const double basis[5] = {1, c, s, c * c - s * s, 2 * s * c};
-  sums->mass += b.mass;
-  Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 5; ++k) {
-    sums->first += basis[k] * b.first[k];
-    sums->second += basis[k] * b.second[k];
-    linear += basis[k] * b.linear[k];
-    angular += basis[k] * b.angular[k];
-  }
-  sums->linear += qdot * linear;
-  sums->angular += qdot * angular;
+                               SwungTerms* terms) {
+  const Eigen::Matrix<double, 5, 1> basis(1, c, s, c * c - s * s, 2 * s * c);
+  const SwungTerms v = b.terms * basis;
+  terms->head<9>() += v.head<9>();
+  terms->tail<6>() += qdot * v.tail<6>();
+}
+
+void ReducedDynamics::AddSwungTerms(const SwungTerms& v, MassSums* sums) const {
+  sums->mass += swung_mass_;
+  sums->first += v.head<3>();
+  Eigen::Matrix3d S;
+  S << v[3], v[6], v[7], v[6], v[4], v[8], v[7], v[8], v[5];
+  sums->second += S;
+  sums->linear += v.segment<3>(9);
+  sums->angular += v.segment<3>(12);
 }
 
 std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
@@ -177,7 +177,7 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
       moves_.size() != swung_.size())
     return std::nullopt;
   // each swung coordinate's move, and its sign against the first
-  std::vector<std::pair<double, double>> from_sign;  // q at the move's start (rad), sigma
+  std::vector<std::array<double, 3>> from_sign;  // cos, sin of q at the move's start; sigma
   const MovePiece* first = nullptr;
   for (const SwungBody& b : swung_) {
     const MovePiece* piece = nullptr;
@@ -194,28 +194,31 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
         !(std::abs(span - sigma * span0) <=
           4 * std::numeric_limits<double>::epsilon() * std::abs(span0)))
       return std::nullopt;
-    from_sign.emplace_back(piece->from, sigma);
+    from_sign.push_back({std::cos(piece->from), std::sin(piece->from), sigma});
   }
   CommonAngle fit;
   fit.u = *first;
   fit.u.from = 0;
   fit.u.to = first->to - first->from;
   fit.terms.setZero();
-  // five equally spaced u at unit rate, as in Swing
+  // five equally spaced u at unit rate, as in Swing; q_i = from_i + sigma_i u by the addition
+  // theorems
   for (int j = 0; j < 5; ++j) {
     const double theta = 2 * std::numbers::pi * j / 5;
-    MassSums sums = static_sums_;
+    const double c = std::cos(theta), s = std::sin(theta);
+    SwungTerms terms = SwungTerms::Zero();
     for (size_t i = 0; i < swung_.size(); ++i) {
-      const auto [from, sigma] = from_sign[i];
-      const double q = from + sigma * theta;
-      AddSwung(swung_[i], std::cos(q), std::sin(q), sigma, &sums);
+      const auto [cos_from, sin_from, sigma] = from_sign[i];
+      AddSwung(swung_[i], cos_from * c - sigma * sin_from * s, sin_from * c + sigma * cos_from * s,
+               sigma, &terms);
     }
+    MassSums sums = static_sums_;
+    AddSwungTerms(terms, &sums);
     const MassProperties mp = sums.Finish();
     const Eigen::Matrix3d& I = mp.I_Cm_B;
     Eigen::Matrix<double, 9, 1> v;
     v << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2), mp.A_B;
-    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * std::cos(theta), 0.4 * std::sin(theta),
-                                        0.4 * std::cos(2 * theta), 0.4 * std::sin(2 * theta));
+    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * c, 0.4 * s, 0.4 * (c * c - s * s), 0.8 * s * c);
     fit.terms += v * w;
   }
   return fit;
@@ -239,21 +242,34 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
     const Eigen::Matrix<double, 9, 1> v = common_->terms * basis;
     Eigen::Matrix3d I;
     I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
-    entry.J_B = I.inverse();
-    entry.b_B = entry.J_B * (udot * v.tail<3>());
+    const Eigen::Matrix3d I_inv = I.inverse();
+    entry.J_B = l_ref_ * I_inv;
+    entry.b_B = I_inv * (udot * v.tail<3>());
     return entry;
   }
   // only the moving coordinates and the posed segments: the others keep the values of
   // SetInterval
-  for (const auto& [c, piece] : moves_) piece.Evaluate(t, &ws_.q[c], &ws_.qdot[c]);
+  // limbs often move together: moves of the same timing share the profile's value
+  const MovePiece* timing = nullptr;
+  double f = 0, df = 0;
+  for (const auto& [c, piece] : moves_) {
+    if (!timing || !piece.SameTiming(*timing)) {
+      piece.Progress(t, &f, &df);
+      timing = &piece;
+    }
+    const double span = piece.to - piece.from;  // as MovePiece::Evaluate
+    ws_.q[c] = piece.from + span * f;
+    ws_.qdot[c] = span * df / piece.duration;
+  }
   if (!moving_coordinates_.empty())
     motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
                      t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
   for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
   MassSums sums = static_sums_;
   for (const Composite& c : composites_) AddComposite(c, &sums);
-  // limbs often move together (both arms, both legs): the same angle needs one sine and cosine
+  // and limbs at the same angle (both arms, both legs) one sine and cosine
   double q_last = NAN, c = 1, s = 0;
+  SwungTerms terms = SwungTerms::Zero();
   for (const SwungBody& b : swung_) {
     const double q = ws_.q[b.coordinate];
     if (q != q_last) {
@@ -261,25 +277,30 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
       s = std::sin(q);
       q_last = q;
     }
-    AddSwung(b, c, s, ws_.qdot[b.coordinate], &sums);
+    AddSwung(b, c, s, ws_.qdot[b.coordinate], &terms);
   }
+  if (!swung_.empty()) AddSwungTerms(terms, &sums);
   const MassProperties mp = sums.Finish();
-  entry.J_B = mp.I_Cm_B.inverse();
-  entry.b_B = entry.J_B * mp.A_B;
+  const Eigen::Matrix3d I_inv = mp.I_Cm_B.inverse();
+  entry.J_B = l_ref_ * I_inv;
+  entry.b_B = I_inv * mp.A_B;
   return entry;
 }
 
-Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
-  const Eigen::Vector3d L_B = l_ref_ * Eigen::Vector3d(x[0], x[1], x[2]);
-  if (rigid_) return I_inv_rigid_ * L_B;
+inline Eigen::Vector3d ReducedDynamics::OmegaOfScaled(const Eigen::Vector3d& l, double t) {
+  if (rigid_) return J_rigid_ * l;
   const ShapeTerms& shape = ShapeAt(t);
-  return shape.J_B * L_B - shape.b_B;
+  return shape.J_B * l - shape.b_B;
+}
+
+Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
+  return OmegaOfScaled(Eigen::Vector3d(x[0], x[1], x[2]), t);
 }
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {
   ++evaluations_;
-  const Eigen::Vector3d W = Omega(x, t);
   const Eigen::Vector3d L(x[0], x[1], x[2]);
+  const Eigen::Vector3d W = OmegaOfScaled(L, t);
   const Eigen::Vector3d Ldot = L.cross(W);
   dxdt[0] = Ldot.x();
   dxdt[1] = Ldot.y();

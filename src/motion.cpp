@@ -54,9 +54,13 @@ std::string Num(double x) {
 
 }  // namespace
 
+void MovePiece::Progress(double t, double* f, double* df) const {
+  ProfileShape(profile, std::clamp((t - at) / duration, 0.0, 1.0), f, df);
+}
+
 void MovePiece::Evaluate(double t, double* q, double* qdot) const {
   double f, df;
-  ProfileShape(profile, std::clamp((t - at) / duration, 0.0, 1.0), &f, &df);
+  Progress(t, &f, &df);
   const double span = to - from;
   *q = from + span * f;
   *qdot = span * df / duration;

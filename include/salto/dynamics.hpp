@@ -63,7 +63,8 @@ class ReducedDynamics {
   long shape_evaluations() const { return shape_evaluations_; }
 
  private:
-  // I^-1 (J_B, 1/(kg m^2)) and I^-1 A (b_B, rad/s) at one time: Omega_B = J_B L_B - b_B
+  // l_ref I^-1 (J_B, rad/s per unit of the scaled state) and I^-1 A (b_B, rad/s) at one time:
+  // Omega_B = J_B x[0..2] - b_B
   struct ShapeTerms {
     Eigen::Matrix3d J_B;
     Eigen::Vector3d b_B;
@@ -77,7 +78,9 @@ class ReducedDynamics {
   double l_ref_;
   double t1_ = 0;
   bool rigid_ = false;
-  Eigen::Matrix3d I_rigid_, I_inv_rigid_;
+  Eigen::Matrix3d I_rigid_, J_rigid_;  // I (kg m^2) and l_ref I^-1 of a rigid interval
+  // Omega_B for the scaled momentum l = L_B / l_ref
+  Eigen::Vector3d OmegaOfScaled(const Eigen::Vector3d& l, double t);
   Workspace ws_;
   MassSums static_sums_;  // segments fixed relative to B during the interval
   // a driven segment with the segments welded below it for the interval, in its frame S
@@ -93,10 +96,14 @@ class ReducedDynamics {
   struct SwungBody {
     int coordinate = 0;
     double mass = 0;
-    std::array<Eigen::Vector3d, 5> first, linear, angular;
-    std::array<Eigen::Matrix3d, 5> second;
+    // rows: first (3), second xx, yy, zz, xy, xz, yz (6), then per unit rate linear (3) and
+    // angular (3); one matrix, so that Eigen vectorises the sum
+    Eigen::Matrix<double, 15, 5> terms;
   };
-  // Every moving coordinate of the interval swings one body, with moves of the same timing and
+  using SwungTerms =
+      Eigen::Matrix<double, 15,
+                    1>;  // rows as SwungBody's, momenta at the rates  // Every moving coordinate of
+                         // the interval swings one body, with moves of the same timing and
   // profile whose spans agree up to sign: q_i(t) = q_i(start of move) + sigma_i u(t). Then the
   // whole body's I about its CoM and A / u' are trigonometric polynomials of degree 2 in u (its
   // CoM terms are products of two of degree 1), fitted once per interval, and an evaluation is
@@ -110,14 +117,17 @@ class ReducedDynamics {
   };
   void AddComposite(const Composite& c, MassSums* sums) const;
   SwungBody Swing(const Composite& c, int coordinate);
-  // Adds a swung body at angle q (cos q, sin q given) and rate qdot.
-  static void AddSwung(const SwungBody& b, double c, double s, double qdot, MassSums* sums);
+  // Adds a swung body's terms at angle q (cos q, sin q given) and rate qdot to *terms.
+  static void AddSwung(const SwungBody& b, double c, double s, double qdot, SwungTerms* terms);
+  // Adds the swung bodies' summed terms (and their mass) to *sums.
+  void AddSwungTerms(const SwungTerms& terms, MassSums* sums) const;
   // The fit of CommonAngle when this interval allows it (after swung_ and moves_ are made).
   std::optional<CommonAngle> FitCommonAngle();
 
   std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
   std::vector<Composite> composites_;
   std::vector<SwungBody> swung_;
+  double swung_mass_ = 0;                // kg
   std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
   std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
   std::optional<CommonAngle> common_;

@@ -37,6 +37,14 @@ struct MovePiece {
   /// Angle (rad) and rate (rad/s) at time t, with s = (t - at) / duration clamped to [0, 1]
   /// (at the ends, the rates inside the move).
   void Evaluate(double t, double* q, double* qdot) const;
+  /// The profile's progress f(s) in [0, 1] and df/ds at time t, s as in Evaluate, which is
+  /// q = from + (to - from) f and qdot = (to - from) df / duration: moves of the same timing
+  /// and profile share them.
+  void Progress(double t, double* f, double* df) const;
+  /// Same start, duration and profile: the same Progress at every time.
+  bool SameTiming(const MovePiece& other) const {
+    return at == other.at && duration == other.duration && profile == other.profile;
+  }
 };
 
 /// Measured angles of one coordinate (motion capture, digitised video): strictly increasing
