@@ -67,7 +67,7 @@ class Driver {
 
     std::vector<double> stops = dive_.motion.Breakpoints(0, T);
     stops.push_back(T);
-    double t = 0, dt = std::min(T, 1e-3);
+    double t = 0, dt = -1;  // the first integrated interval estimates it
     for (double b : stops) {
       IntervalSummary interval;
       interval.start = t;
@@ -113,6 +113,7 @@ class Driver {
  private:
   // Steps from t0 to t1 exactly; dt carries the step-size suggestion across intervals.
   void Integrate(DiveState& x, double t0, double t1, double& dt) {
+    if (dt < 0) dt = StartingStep(x, t0, t1);
     double t = t0;
     while (t < t1) {
       if (result_.diagnostics.steps + result_.diagnostics.rejected_steps >= options_.max_steps)
@@ -144,6 +145,35 @@ class Driver {
       Accept(x_old, t_old, x, t);
       rate_ = QuaternionOf(x_old).angularDistance(QuaternionOf(x)) / (t - t_old);
     }
+  }
+
+  // A first step size from the sizes of x, x' and x'' in the error norm (Hairer, Norsett &
+  // Wanner, Solving Ordinary Differential Equations I, section II.4), with the order of the
+  // error-controlled solution: two evaluations instead of the several tiny steps of a fixed guess.
+  double StartingStep(const DiveState& x, double t0, double t1) {
+    const double order = options_.integrator == Integrator::kCashKarp54 ||
+                                 options_.integrator == Integrator::kDormandPrince5
+                             ? 4
+                             : 7;
+    const double tol = options_.rtol;
+    auto norm = [&](const DiveState& v) {
+      double sum = 0;
+      for (size_t i = 0; i < v.size(); ++i) {
+        const double e = v[i] / (tol + tol * std::abs(x[i]));
+        sum += e * e;
+      }
+      return std::sqrt(sum / v.size());
+    };
+    DiveState f0, f1, x1;
+    system_(x, f0, t0);
+    const double d0 = norm(x), d1 = norm(f0);
+    const double h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * d0 / d1;
+    for (size_t i = 0; i < x.size(); ++i) x1[i] = x[i] + h0 * f0[i];
+    system_(x1, f1, t0 + h0);
+    for (size_t i = 0; i < x.size(); ++i) f1[i] = (f1[i] - f0[i]) / h0;
+    const double d = std::max(d1, norm(f1));
+    const double h1 = d <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / d, 1 / (order + 1));
+    return std::min({100 * h0, h1, t1 - t0});
   }
 
   // Advances x over the rigid interval [t0, t1] in closed form. The angles are followed through
