@@ -2,14 +2,15 @@
 # Installs salto's build and test dependencies from Debian 12 packages, only those missing.
 # Runs as root without prompts; a no-op when everything is present.
 set -euo pipefail
-# clang and libclang-rt-14-dev: the libFuzzer targets (make fuzz, docs/robustness.md)
+# clang and libclang-rt-14-dev: the libFuzzer targets (make fuzz, docs/robustness.md); valgrind:
+# the instruction counts of make perf (docs/performance.md)
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libboost-math-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsimbody-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
   chromium python3-pil python3-distributed
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev valgrind
 )
 # the 3D view (docs/viewer.md) is built with npm; any Node.js with npm will do, so Debian's come
 # only where there is no npm at all (Debian's npm conflicts with a Node.js that bundles its own)

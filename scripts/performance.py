@@ -126,6 +126,37 @@ def closed_form_section(salto, examples, default_name, repeat):
                   "integrated (`--integrate-rigid`)", "stages in closed form", "speed-up"], rows)
 
 
+def instructions(salto, path):
+    """Instructions of one dive at the defaults under valgrind's callgrind: the count of
+    `salto bench --repeat 21` less that of `--repeat 1`, over 20 (start-up, parsing and the
+    reference run cancel). A machine-free cost, where wall times on a shared machine are not.
+    None without valgrind."""
+    counts = []
+    for repeat in (1, 21):
+        p = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null",
+                            salto, "bench", path, "--repeat", str(repeat)],
+                           capture_output=True, text=True)
+        m = re.search(r"Collected : (\d+)", p.stderr)
+        if p.returncode != 0 or not m:
+            return None
+        counts.append(int(m.group(1)))
+    return (counts[1] - counts[0]) / 20
+
+
+def instructions_section(salto, examples):
+    """The table of instructions per dive, or a note when valgrind is missing."""
+    if subprocess.run(["which", "valgrind"], capture_output=True).returncode != 0:
+        return "(valgrind is not installed here: no instruction counts.)", {}
+    rows, per_dive = [], {}
+    for name, path in examples:
+        n = instructions(salto, path)
+        if n is None:
+            continue
+        per_dive[name] = n
+        rows.append([f"`{name}`", f"{n / 1e3:.0f} k"])
+    return table(["dive", "instructions per dive (callgrind)"], rows), per_dive
+
+
 def sweep(salto, examples, names, repeat):
     points = []  # one salto bench JSON per (example, integrator, rtol)
     for path in examples:
@@ -426,6 +457,13 @@ Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive, wal
 
 {simulate_table}
 
+Wall times on this shared virtual machine vary by 10 % and more from run to run, and from one
+machine of the same kind to the next by a factor of two (`RhsEvaluation/3` took 105 ns on
+2026-12-12's machine, {rhs3} here). Instructions per dive, counted by valgrind's callgrind (the
+count of 21 dives less that of 1, over 20), are the machine-free measure of what a change saves:
+
+{instructions_table}
+
 ## Stages without moves in closed form
 
 Between moves the body is rigid and salto solves the Euler top exactly (`FreeRotation`,
@@ -451,7 +489,10 @@ benchmark's tree moves every joint, so each segment is posed on every evaluation
 far fewer bodies are summed: the segments that do not move relative to the root are summed once
 per interval, a moving segment carries the segments welded below it as one composite body, and a
 limb swung by one coordinate from a fixed parent (an arm at the shoulder, a leg at the hip) is a
-trigonometric polynomial of degree 2 in its angle, fitted exactly per interval. Integrators ask
+trigonometric polynomial of degree 2 in its angle, fitted exactly per interval; when every move
+of a stage swings limbs alike (the same timing and profile, spans equal up to sign: the
+one-armed diver), the whole body's I and A / u' are fitted in the one common angle u, and the
+segment sums are not made at all during the stage. Integrators ask
 for the shape terms I^-1 and I^-1 A at repeated times (rkf78's 13 stages lie on 10), and the last
 16 are remembered.
 
@@ -486,20 +527,32 @@ What made the difference (2026-12-12, each step measured on the one-arm and huma
 remembering the shape terms at repeated stage times (78 -> 68 us and 288 -> 220 us), composite
 bodies for welded subtrees (pike 220 -> 125 us), swung limbs as trigonometric polynomials (one-arm
 70 -> 62 us, pike 125 -> 82 us), the closed form between moves (one-arm 62 -> 47 us), one sine
-and cosine for limbs at the same angle (pike 77 -> 71 us). Where the one-arm dive's time goes now
-(perf): about three quarters in the two 0.25 s arm moves, ~290 shape evaluations of ~80 ns (two
-sine-cosine pairs, the trigonometric sums, the 3x3 inverse) and ~450 right-hand-side evaluations
-with the rkf78 algebra (~30 ns each); the closed-form stage costs a few microseconds.
+and cosine for limbs at the same angle (pike 77 -> 71 us). On 2026-12-16, on a machine twice as
+slow (the one-arm dive took 87 us there before these changes): one common angle when every move
+of a stage swings a limb with the same timing and profile and spans equal up to sign (the
+one-armed diver; both arms as mirror images), so that the whole body's I and A / u' are fitted as
+degree-2 trigonometric polynomials in u and a shape evaluation is one sine and cosine, a 9x5
+matrix-vector product and a 3x3 inverse (547 k -> 424 k instructions per dive); the swung limbs'
+terms as one vectorised 15x5 matrix each and one profile evaluation for moves of the same timing
+(human 4 twists -5.5 %); the first step of the flight from Hairer, Norsett and Wanner's starting
+step estimate instead of 1e-3 s (455 -> 431 evaluations, -4.4 %).
+
+Where the one-arm dive's time goes now (callgrind): ~29 accepted and 4 rejected rkf78 steps, ~26
+of them in the two 0.25 s arm moves, where the error control, not `max_step_angle`, sets the step
+(~0.02 s at rtol 1e-10; doubling `max_step_angle` saves one step). A step there costs ~8 k
+instructions: 9 shape evaluations (two sine-cosine pairs, ~130 instructions each, the fitted sums
+and the inverse: ~450), 13 right-hand sides (~80), rkf78's algebra on 8 components (~1.5 k) and
+the driver's bookkeeping (norms, projection, the unwrapped angles: ~0.9 k). Per dive ~35 k more go
+to the stage set-up (the limb fits) and ~20 k to the closed-form stage's sub-samples. The 30 us
+target needs the step count or the cost per step halved again: a method of higher order with few
+distinct stage times, or fewer, cheaper trigonometric evaluations of the moves.
 
 Tried and measured, not kept: Chebyshev interpolation of I^-1(t) and I^-1 A(t) per moving stage
 (more segment sums to fit than the integration makes); Boost.Odeint's variable-order
 Adams-Bashforth-Moulton (as many evaluations as rkf78 here, three times the time); Gustafsson's
 PI step-size controller (no rejections, but more steps for a smaller error: no gain at rtol
-1e-10); Hairer's starting-step estimate (fewer evaluations, no faster); `-march=native` (5 %).
-Verner's 9(8) pair was not tried: its 16 stages fall on 15 distinct times, so it would make more
-shape evaluations per step than rkf78's 9. What would still help: an explicit Runge-Kutta method
-with few distinct stage times (the shape terms cost more than the rest of an evaluation), or
-fewer distinct times through dense output, and the moves' sine-cosine pairs by recurrences.
+1e-10); `-march=native` (5 %). Verner's 9(8) pair was not tried: its 16 stages fall on 15
+distinct times, so it would make more shape evaluations per step than rkf78's 9.
 """
 
 
@@ -600,9 +653,16 @@ def main():
         human_status = (f" (here at most {fmt_us(worst_us)} of CPU, `{worst_name}`, over the "
                         f"{len(humans)} human examples: "
                         + ("met" if worst_us <= 150 else "not met on every one") + ")")
+    progress("callgrind: instructions per dive")
+    instructions_table, per_dive = instructions_section(
+        salto, [(p.stem, str(p)) for p in examples])
     for b in sims:
         if b["name"].split("/")[1] == "one_arm_1.5_somersaults_2_twists":
-            speed_status = f" (here {fmt_us(b['cpu_time'])} of CPU per dive at the defaults)"
+            n = per_dive.get("one_arm_1.5_somersaults_2_twists")
+            speed_status = (f" (here {fmt_us(b['cpu_time'])} of CPU per dive at the defaults"
+                            + (f", {n / 1e3:.0f} k instructions" if n else "") + ": "
+                            + ("met" if b["cpu_time"] <= 30 else "not met") + ")")
+    rhs3 = next((ns(b["cpu_time"]) for b in rhs if int(b["segments"]) == 3), "?")
 
     load_after = os.getloadavg()[0]
     page = TEMPLATE.format(
@@ -612,7 +672,7 @@ def main():
         simbody_table=simbody_table, simbody_summary=simbody_summary,
         threads_table=threads_section(threads_runs), target_status=target_status,
         speed_status=speed_status, human_status=human_status,
-        closed_form_table=closed_form_table)
+        closed_form_table=closed_form_table, instructions_table=instructions_table, rhs3=rhs3)
     Path(args.out).write_text(reflow(page).rstrip() + "\n")
     if args.raw:  # every measured number, for whoever wants to replot
         Path(args.raw).write_text(json.dumps(
