@@ -458,9 +458,10 @@ Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive, wal
 {simulate_table}
 
 Wall times on this shared virtual machine vary by 10 % and more from run to run, and from one
-machine of the same kind to the next by a factor of two (`RhsEvaluation/3` took 105 ns on
-2026-12-12's machine, {rhs3} here). Instructions per dive, counted by valgrind's callgrind (the
-count of 21 dives less that of 1, over 20), are the machine-free measure of what a change saves:
+machine of the same kind to the next by up to a factor of two: the same code (commit 1d7fd04) ran
+the one-arm dive in 47-49 us on 2026-12-12's machine and in 83-87 us on 2026-12-16's.
+Instructions per dive, counted by valgrind's callgrind (the count of 21 dives less that of 1,
+over 20), are the machine-free measure of what a change saves:
 
 {instructions_table}
 
@@ -551,8 +552,11 @@ Tried and measured, not kept: Chebyshev interpolation of I^-1(t) and I^-1 A(t) p
 (more segment sums to fit than the integration makes); Boost.Odeint's variable-order
 Adams-Bashforth-Moulton (as many evaluations as rkf78 here, three times the time); Gustafsson's
 PI step-size controller (no rejections, but more steps for a smaller error: no gain at rtol
-1e-10); `-march=native` (5 %). Verner's 9(8) pair was not tried: its 16 stages fall on 15
-distinct times, so it would make more shape evaluations per step than rkf78's 9.
+1e-10); `-march=native` (5 %); SLEEF's scalar sine-cosine (Debian's libsleef 3.5: 38 ns at 1 ulp
+against glibc's 28 ns here); Prince and Dormand's RK8(7)13M pair through odeint's generic stepper
+(as many evaluations as rkf78 for the same error on the one-arm dive, 548 at rtol 1e-10 for
+3.1e-10 rad against rkf78's 509 at 1e-11 for 2.6e-10 rad, and 11 new stage times per step
+against 9). Verner's 9(8) pair was not tried: its 16 stages fall on 15 distinct times.
 """
 
 
@@ -662,7 +666,6 @@ def main():
             speed_status = (f" (here {fmt_us(b['cpu_time'])} of CPU per dive at the defaults"
                             + (f", {n / 1e3:.0f} k instructions" if n else "") + ": "
                             + ("met" if b["cpu_time"] <= 30 else "not met") + ")")
-    rhs3 = next((ns(b["cpu_time"]) for b in rhs if int(b["segments"]) == 3), "?")
 
     load_after = os.getloadavg()[0]
     page = TEMPLATE.format(
@@ -672,7 +675,7 @@ def main():
         simbody_table=simbody_table, simbody_summary=simbody_summary,
         threads_table=threads_section(threads_runs), target_status=target_status,
         speed_status=speed_status, human_status=human_status,
-        closed_form_table=closed_form_table, instructions_table=instructions_table, rhs3=rhs3)
+        closed_form_table=closed_form_table, instructions_table=instructions_table)
     Path(args.out).write_text(reflow(page).rstrip() + "\n")
     if args.raw:  # every measured number, for whoever wants to replot
         Path(args.raw).write_text(json.dumps(
