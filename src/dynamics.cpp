@@ -225,7 +225,7 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
 }
 
 const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
-  // a fixed-length scan without early exit, which the compiler vectorises
+  // a branch-free scan of all entries (NaN, a free entry, equals no time)
   int hit = -1;
   for (int k = 0; k < kShapeCache; ++k)
     if (cache_t_[k] == t) hit = k;

@@ -100,15 +100,13 @@ class ReducedDynamics {
     // angular (3); one matrix, so that Eigen vectorises the sum
     Eigen::Matrix<double, 15, 5> terms;
   };
-  using SwungTerms =
-      Eigen::Matrix<double, 15,
-                    1>;  // rows as SwungBody's, momenta at the rates  // Every moving coordinate of
-                         // the interval swings one body, with moves of the same timing and
+  using SwungTerms = Eigen::Matrix<double, 15, 1>;  // rows as SwungBody's, momenta at the rates
+  // Every moving coordinate of the interval swings one body, with moves of the same timing and
   // profile whose spans agree up to sign: q_i(t) = q_i(start of move) + sigma_i u(t). Then the
   // whole body's I about its CoM and A / u' are trigonometric polynomials of degree 2 in u (its
   // CoM terms are products of two of degree 1), fitted once per interval, and an evaluation is
-  // one sine and cosine, 60 multiply-adds and a 3x3 inverse (the one-armed diver, both arms
-  // swung as mirror images).
+  // one sine and cosine, a 9x5 matrix-vector product and a 3x3 inverse (the one-armed diver;
+  // both arms swung as mirror images).
   struct CommonAngle {
     MovePiece u;  // the move of u, from 0 to its span
     // columns: coefficients of 1, cos u, sin u, cos 2u, sin 2u; rows: I_Cm_B (kg m^2) xx, yy, zz,
