@@ -14,6 +14,23 @@ Eigen::Vector3d AngularVelocity(const MassProperties& mp, const Eigen::Vector3d&
   return mp.I_Cm_B.inverse() * (L_B - mp.A_B);
 }
 
+namespace {
+
+// 1, cos q, sin q, cos 2q, sin 2q from cos q and sin q: the basis of the fitted polynomials.
+Eigen::Matrix<double, 5, 1> TrigBasis(double c, double s) {
+  return {1, c, s, c * c - s * s, 2 * s * c};
+}
+
+// Five equally spaced angles determine a trigonometric polynomial of degree 2 exactly: its
+// coefficients are the sum over the angles of the values there times these weights (the
+// discrete Fourier transform), given cos and sin of the angle.
+Eigen::Matrix<double, 1, 5> FitWeights(double c, double s) {
+  return (TrigBasis(c, s).array() * Eigen::Array<double, 5, 1>(0.2, 0.4, 0.4, 0.4, 0.4))
+      .transpose();
+}
+
+}  // namespace
+
 ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref)
     : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
   cache_t_.fill(NAN);
@@ -124,8 +141,7 @@ void ReducedDynamics::AddComposite(const Composite& c, MassSums* sums) const {
 }
 
 ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordinate) {
-  // Five equally spaced angles determine a trigonometric polynomial of degree 2 exactly: the
-  // discrete Fourier transform of the terms there (at unit rate) gives its coefficients.
+  // the terms at five equally spaced angles, at unit rate, fitted (FitWeights)
   SwungBody b;
   b.coordinate = coordinate;
   b.mass = c.mass;
@@ -144,9 +160,7 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
     SwungTerms v;
     v << term.first, S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2), term.linear,
         term.angular;
-    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * ct, 0.4 * st, 0.4 * (ct * ct - st * st),
-                                        0.8 * st * ct);
-    b.terms += v * w;
+    b.terms += v * FitWeights(ct, st);
   }
   ws_.q[coordinate] = q0;
   ws_.qdot[coordinate] = qdot0;
@@ -156,8 +170,7 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
 
 void ReducedDynamics::AddSwung(const SwungBody& b, double c, double s, double qdot,
                                SwungTerms* terms) {
-  const Eigen::Matrix<double, 5, 1> basis(1, c, s, c * c - s * s, 2 * s * c);
-  const SwungTerms v = b.terms * basis;
+  const SwungTerms v = b.terms * TrigBasis(c, s);
   terms->head<9>() += v.head<9>();
   terms->tail<6>() += qdot * v.tail<6>();
 }
@@ -218,8 +231,7 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
     const Eigen::Matrix3d& I = mp.I_Cm_B;
     Eigen::Matrix<double, 9, 1> v;
     v << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2), mp.A_B;
-    const Eigen::Matrix<double, 1, 5> w(0.2, 0.4 * c, 0.4 * s, 0.4 * (c * c - s * s), 0.8 * s * c);
-    fit.terms += v * w;
+    fit.terms += v * FitWeights(c, s);
   }
   return fit;
 }
@@ -237,9 +249,7 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   if (common_) {
     double u, udot;
     common_->u.Evaluate(t, &u, &udot);
-    const double c = std::cos(u), s = std::sin(u);
-    const Eigen::Matrix<double, 5, 1> basis(1, c, s, c * c - s * s, 2 * s * c);
-    const Eigen::Matrix<double, 9, 1> v = common_->terms * basis;
+    const Eigen::Matrix<double, 9, 1> v = common_->terms * TrigBasis(std::cos(u), std::sin(u));
     Eigen::Matrix3d I;
     I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
     const Eigen::Matrix3d I_inv = I.inverse();
@@ -257,9 +267,7 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
       piece.Progress(t, &f, &df);
       timing = &piece;
     }
-    const double span = piece.to - piece.from;  // as MovePiece::Evaluate
-    ws_.q[c] = piece.from + span * f;
-    ws_.qdot[c] = span * df / piece.duration;
+    piece.AtProgress(f, df, &ws_.q[c], &ws_.qdot[c]);
   }
   if (!moving_coordinates_.empty())
     motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),

@@ -41,6 +41,8 @@ struct MovePiece {
   /// q = from + (to - from) f and qdot = (to - from) df / duration: moves of the same timing
   /// and profile share them.
   void Progress(double t, double* f, double* df) const;
+  /// Angle (rad) and rate (rad/s) at progress f and df/ds (Evaluate is Progress, then this).
+  void AtProgress(double f, double df, double* q, double* qdot) const;
   /// Same start, duration and profile: the same Progress at every time.
   bool SameTiming(const MovePiece& other) const {
     return at == other.at && duration == other.duration && profile == other.profile;
