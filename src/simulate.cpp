@@ -149,12 +149,12 @@ class Driver {
 
   // A first step size from the sizes of x, x' and x'' in the error norm (Hairer, Norsett &
   // Wanner, Solving Ordinary Differential Equations I, section II.4), with the order of the
-  // error-controlled solution: two evaluations instead of the several tiny steps of a fixed guess.
+  // stepper's error estimate (7 for an extrapolation method, which has none fixed): two
+  // evaluations instead of the several tiny steps of a fixed guess.
   double StartingStep(const DiveState& x, double t0, double t1) {
-    const double order = options_.integrator == Integrator::kCashKarp54 ||
-                                 options_.integrator == Integrator::kDormandPrince5
-                             ? 4
-                             : 7;
+    double order = 7;
+    if constexpr (requires { Controlled::stepper_type::error_order_value; })
+      order = Controlled::stepper_type::error_order_value;
     const double tol = options_.rtol;
     auto norm = [&](const DiveState& v) {
       double sum = 0;
