@@ -3,9 +3,14 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <bit>
+#include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+
+#include "detail/sincos.hpp"
 
 namespace salto {
 
@@ -33,13 +38,45 @@ Eigen::Matrix<double, 1, 5> FitWeights(double c, double s) {
 
 ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref)
     : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
+  ForgetShapes();
+}
+
+namespace {
+
+// The first slot to probe for time t: the top bits of its bits times 2^64 / the golden ratio
+// (Fibonacci hashing), which spreads the nearby times of a step over the table.
+int FirstSlot(double t, int bits) {
+  return static_cast<int>((std::bit_cast<std::uint64_t>(t) * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+}
+
+}  // namespace
+
+void ReducedDynamics::ForgetShapes() {
   cache_t_.fill(NAN);
+  cache_used_ = 0;
+}
+
+const ReducedDynamics::ShapeTerms* ReducedDynamics::Remembered(double t) const {
+  // the table is at most half full, so a free entry (NaN) ends every probe
+  for (int k = FirstSlot(t, kShapeCacheBits);; k = (k + 1) % kShapeCache) {
+    if (cache_t_[k] == t) return &cache_[k];
+    if (std::isnan(cache_t_[k])) return nullptr;
+  }
+}
+
+ReducedDynamics::ShapeTerms* ReducedDynamics::Claim(double t) {
+  if (cache_used_ >= kShapeCache / 2) ForgetShapes();
+  int k = FirstSlot(t, kShapeCacheBits);
+  while (!std::isnan(cache_t_[k])) k = (k + 1) % kShapeCache;
+  cache_t_[k] = t;
+  ++cache_used_;
+  ++shape_evaluations_;
+  return &cache_[k];
 }
 
 void ReducedDynamics::SetInterval(double t0, double t1) {
   t1_ = t1;
-  cache_t_.fill(NAN);
-  cache_next_ = 0;
+  ForgetShapes();
   // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
   // it or an ancestor is driven
   const int n = model_.num_segments();
@@ -237,24 +274,11 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
 }
 
 const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
-  // a branch-free scan of all entries (NaN, a free entry, equals no time)
-  int hit = -1;
-  for (int k = 0; k < kShapeCache; ++k)
-    if (cache_t_[k] == t) hit = k;
-  if (hit >= 0) return cache_[hit];
-  ShapeTerms& entry = cache_[cache_next_];
-  cache_t_[cache_next_] = t;
-  cache_next_ = (cache_next_ + 1) % kShapeCache;
-  ++shape_evaluations_;
+  if (const ShapeTerms* known = Remembered(t)) return *known;
+  ShapeTerms& entry = *Claim(t);
   if (common_) {
-    double u, udot;
-    common_->u.Evaluate(t, &u, &udot);
-    const Eigen::Matrix<double, 9, 1> v = common_->terms * TrigBasis(std::cos(u), std::sin(u));
-    Eigen::Matrix3d I;
-    I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
-    const Eigen::Matrix3d I_inv = I.inverse();
-    entry.J_B = l_ref_ * I_inv;
-    entry.b_B = I_inv * (udot * v.tail<3>());
+    ShapeTerms* const out = &entry;
+    CommonShapes(&t, 1, &out);
     return entry;
   }
   // only the moving coordinates and the posed segments: the others keep the values of
@@ -281,8 +305,7 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   for (const SwungBody& b : swung_) {
     const double q = ws_.q[b.coordinate];
     if (q != q_last) {
-      c = std::cos(q);
-      s = std::sin(q);
+      detail::SinCos(q, &s, &c);
       q_last = q;
     }
     AddSwung(b, c, s, ws_.qdot[b.coordinate], &terms);
@@ -293,6 +316,69 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   entry.J_B = l_ref_ * I_inv;
   entry.b_B = I_inv * mp.A_B;
   return entry;
+}
+
+void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* out) const {
+  assert(common_ && n <= kShapeBatch);
+  // a structure of arrays, one loop per step of the formula, so that the loops vectorise
+  double u[kShapeBatch], udot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
+  common_->u.Evaluate(t, n, u, udot);
+  detail::SinCos(u, n, s, c);
+  // rows of CommonAngle::terms at each time: I_Cm_B xx, yy, zz, xy, xz, yz, A_B / u'
+  double v[9][kShapeBatch];
+  const Eigen::Matrix<double, 9, 5>& T = common_->terms;
+  for (int r = 0; r < 9; ++r)
+    for (int i = 0; i < n; ++i)
+      v[r][i] = T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * (c[i] * c[i] - s[i] * s[i]) +
+                T(r, 4) * (2 * s[i] * c[i]);
+  // the symmetric inverse by cofactors (as Eigen's 3x3 inverse), times l_ref into J, and
+  // b = I^-1 A
+  double J[6][kShapeBatch], b[3][kShapeBatch];
+  for (int i = 0; i < n; ++i) {
+    const double xx = v[0][i], yy = v[1][i], zz = v[2][i], xy = v[3][i], xz = v[4][i], yz = v[5][i];
+    const double cxx = yy * zz - yz * yz, cxy = xz * yz - xy * zz, cxz = xy * yz - xz * yy;
+    const double cyy = xx * zz - xz * xz, cyz = xy * xz - xx * yz, czz = xx * yy - xy * xy;
+    const double inv_det = 1 / (xx * cxx + xy * cxy + xz * cxz);
+    const double ax = udot[i] * v[6][i], ay = udot[i] * v[7][i], az = udot[i] * v[8][i];
+    b[0][i] = inv_det * (cxx * ax + cxy * ay + cxz * az);
+    b[1][i] = inv_det * (cxy * ax + cyy * ay + cyz * az);
+    b[2][i] = inv_det * (cxz * ax + cyz * ay + czz * az);
+    const double scale = l_ref_ * inv_det;
+    J[0][i] = scale * cxx;
+    J[1][i] = scale * cyy;
+    J[2][i] = scale * czz;
+    J[3][i] = scale * cxy;
+    J[4][i] = scale * cxz;
+    J[5][i] = scale * cyz;
+  }
+  for (int i = 0; i < n; ++i) {
+    out[i]->J_B << J[0][i], J[3][i], J[4][i], J[3][i], J[1][i], J[5][i], J[4][i], J[5][i], J[2][i];
+    out[i]->b_B = Eigen::Vector3d(b[0][i], b[1][i], b[2][i]);
+  }
+}
+
+void ReducedDynamics::PrepareShapes(std::span<const double> times) {
+  if (rigid_) return;
+  if (!common_) {
+    for (double t : times) ShapeAt(t);
+    return;
+  }
+  // room for all of them, so that no claim below clears the entries claimed before it
+  assert(times.size() <= kShapeCache / 2);
+  if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
+  double todo[kShapeBatch];
+  ShapeTerms* entries[kShapeBatch];
+  int m = 0;
+  for (double t : times) {
+    if (Remembered(t)) continue;
+    todo[m] = t;
+    entries[m++] = Claim(t);
+    if (m == kShapeBatch) {
+      CommonShapes(todo, m, entries);
+      m = 0;
+    }
+  }
+  CommonShapes(todo, m, entries);
 }
 
 inline Eigen::Vector3d ReducedDynamics::OmegaOfScaled(const Eigen::Vector3d& l, double t) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "detail/cubic_spline.hpp"
+#include "detail/sincos.hpp"
 
 namespace salto {
 namespace {
@@ -13,10 +14,13 @@ namespace {
 // Fraction of the move done and its derivative with respect to s, for s in [0, 1].
 void ProfileShape(Profile p, double s, double* f, double* df) {
   switch (p) {
-    case Profile::kCosine:
-      *f = 0.5 * (1 - std::cos(std::numbers::pi * s));
-      *df = 0.5 * std::numbers::pi * std::sin(std::numbers::pi * s);
+    case Profile::kCosine: {
+      double sin_ps, cos_ps;
+      detail::SinCos(std::numbers::pi * s, &sin_ps, &cos_ps);
+      *f = 0.5 * (1 - cos_ps);
+      *df = 0.5 * std::numbers::pi * sin_ps;
       return;
+    }
     case Profile::kQuintic:
       *f = s * s * s * (10 - 15 * s + 6 * s * s);
       *df = 30 * s * s * (1 - s) * (1 - s);
@@ -68,6 +72,22 @@ void MovePiece::Evaluate(double t, double* q, double* qdot) const {
   double f, df;
   Progress(t, &f, &df);
   AtProgress(f, df, q, qdot);
+}
+
+void MovePiece::Evaluate(const double* t, int n, double* q, double* qdot) const {
+  if (profile != Profile::kCosine) {
+    for (int i = 0; i < n; ++i) Evaluate(t[i], &q[i], &qdot[i]);
+    return;
+  }
+  // ProfileShape's cosine and AtProgress, one step at a time over all times (they vectorise):
+  // pi s into q, then its cosine into q and its sine into qdot
+  for (int i = 0; i < n; ++i)
+    q[i] = std::numbers::pi * std::clamp((t[i] - at) / duration, 0.0, 1.0);
+  detail::SinCos(q, n, qdot, q);
+  for (int i = 0; i < n; ++i) {
+    const double f = 0.5 * (1 - q[i]), df = 0.5 * std::numbers::pi * qdot[i];
+    AtProgress(f, df, &q[i], &qdot[i]);
+  }
 }
 
 Motion::~Motion() = default;

@@ -1,6 +1,8 @@
 #include "salto/simulate.hpp"
 
 #include <algorithm>
+#include <array>
+#include <type_traits>
 // GCC 12 reports odeint's stepper copy as maybe-uninitialized (its scratch buffers are resized
 // before first use); silence that one false positive for this file only.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -33,6 +35,19 @@ constexpr IntegratorInfo kIntegrators[] = {
     {Integrator::kDormandPrince5, "dopri5", "Dormand-Prince 5(4)"},
     {Integrator::kBulirschStoer, "bulirsch_stoer", "Bulirsch-Stoer extrapolation"},
 };
+
+// The distinct nodes c_k of odeint's rkf78 (rk78_coefficients_c without its repeats), as
+// odeint computes them, so that t + c_k h here and in the stepper are the same doubles.
+constexpr std::array<double, 10> kRkf78Nodes = {2.0 / 27, 1.0 / 9, 1.0 / 6, 5.0 / 12, 1.0 / 2,
+                                                5.0 / 6,  2.0 / 3, 1.0 / 3, 1.0,      0.0};
+
+// Whether controlled stepper C steps with rkf78.
+template <class C>
+constexpr bool IsRkf78() {
+  if constexpr (requires { typename C::stepper_type; })
+    return std::is_same_v<typename C::stepper_type, odeint::runge_kutta_fehlberg78<DiveState>>;
+  return false;
+}
 
 // The driver of one simulation: steps interval by interval, observes accepted steps, and takes
 // extra steps off the trajectory for the samples. Controlled is an odeint controlled stepper.
@@ -132,6 +147,7 @@ class Driver {
       const DiveState x_old = x;
       const double t_old = t;
       double h_try = h;
+      PrepareStep(t, h_try);
       if (controlled_.try_step(std::ref(system_), x, t, h_try) == odeint::fail) {
         ++result_.diagnostics.rejected_steps;
         dt = h_try;
@@ -144,6 +160,17 @@ class Driver {
       dt = to_end ? std::max(dt, h_try) : h_try;
       Accept(x_old, t_old, x, t);
       rate_ = QuaternionOf(x_old).angularDistance(QuaternionOf(x)) / (t - t_old);
+    }
+  }
+
+  // The shape terms at the times at which a step of rkf78 from t with size h evaluates, formed
+  // as odeint forms them (t + c_k h), computed together ahead of the stages: they depend on
+  // time alone (ReducedDynamics::PrepareShapes). Other methods evaluate as they go.
+  void PrepareStep(double t, double h) {
+    if constexpr (IsRkf78<Controlled>()) {
+      std::array<double, kRkf78Nodes.size()> times;
+      for (size_t k = 0; k < times.size(); ++k) times[k] = t + kRkf78Nodes[k] * h;
+      system_.PrepareShapes(times);
     }
   }
 
@@ -277,6 +304,7 @@ class Driver {
   void StepOff(DiveState& x, double t0, double t1) {
     if constexpr (requires { controlled_.stepper(); }) {
       // a shorter step than an accepted one of the same method: one step is accurate enough
+      PrepareStep(t0, t1 - t0);
       controlled_.stepper().do_step(std::ref(system_), x, t0, t1 - t0);
     } else {
       // extrapolation methods have no single step: a copy of the controller goes there

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -34,8 +35,11 @@ using DiveState = std::array<double, 8>;
 ///
 /// During a move I^-1 and I^-1 A depend on time alone, and a Runge-Kutta step asks for them at
 /// repeated times (rkf78's 13 stages fall on 10 distinct times, the first of a step on the last
-/// of the one before, a rejected step retries from the same time), so the last kShapeCache
-/// times are remembered: the same time gives the same bits without summing the segments again.
+/// of the one before, a rejected step retries from the same time), so recent times are
+/// remembered (a small table indexed by a hash of the time): the same time gives the same bits
+/// without summing the segments again. Since they depend on time alone, an integrator can also
+/// have them computed ahead for all of a step's stage times at once (PrepareShapes), which lets
+/// the evaluations overlap instead of each waiting on its own chain of dependent operations.
 class ReducedDynamics {
  public:
   ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref);
@@ -47,6 +51,11 @@ class ReducedDynamics {
   const Eigen::Matrix3d& rigid_inertia() const { return I_rigid_; }
 
   void operator()(const DiveState& x, DiveState& dxdt, double t);
+
+  /// Computes and remembers the shape terms (I^-1 and I^-1 A) at these times, s, ahead of the
+  /// evaluations that will ask for them: the values are those an evaluation at each time would
+  /// compute, bit for bit. Times already remembered cost a lookup.
+  void PrepareShapes(std::span<const double> times);
 
   /// Omega_B at time t for state x (no evaluation counted).
   Eigen::Vector3d Omega(const DiveState& x, double t);
@@ -69,9 +78,20 @@ class ReducedDynamics {
     Eigen::Matrix3d J_B;
     Eigen::Vector3d b_B;
   };
-  static constexpr int kShapeCache = 16;
-
+  // Remembered times: an open-addressing table (linear probing from a hash of the time's bits),
+  // cleared when half full, so that a lookup is one or two compares.
+  static constexpr int kShapeCacheBits = 6;
+  static constexpr int kShapeCache = 1 << kShapeCacheBits;
+  // the entry remembered for time t, or nullptr
+  const ShapeTerms* Remembered(double t) const;
+  // an entry for time t, not remembered yet, marked as t's (clearing the table when half full)
+  ShapeTerms* Claim(double t);
+  void ForgetShapes();
   const ShapeTerms& ShapeAt(double t);
+  // The terms of the common angle at the n <= kShapeBatch times t[i] into *out[i], one formula
+  // step at a time over all times (ShapeAt's and PrepareShapes' one code, so the same bits).
+  static constexpr int kShapeBatch = 16;
+  void CommonShapes(const double* t, int n, ShapeTerms* const* out) const;
 
   const BodyModel& model_;
   const Motion& motion_;
@@ -133,7 +153,7 @@ class ReducedDynamics {
   // a free entry (it equals no time)
   std::array<double, kShapeCache> cache_t_;
   std::array<ShapeTerms, kShapeCache> cache_;
-  int cache_next_ = 0;  // entry to overwrite next
+  int cache_used_ = 0;
   long evaluations_ = 0;
   long shape_evaluations_ = 0;
 };

@@ -37,6 +37,9 @@ struct MovePiece {
   /// Angle (rad) and rate (rad/s) at time t, with s = (t - at) / duration clamped to [0, 1]
   /// (at the ends, the rates inside the move).
   void Evaluate(double t, double* q, double* qdot) const;
+  /// Evaluate at the n times t[i], into q[i] and qdot[i]: the same values, computed together so
+  /// that the independent evaluations overlap in the processor.
+  void Evaluate(const double* t, int n, double* q, double* qdot) const;
   /// The profile's progress f(s) in [0, 1] and df/ds at time t, s as in Evaluate, which is
   /// q = from + (to - from) f and qdot = (to - from) df / duration: moves of the same timing
   /// and profile share them.
