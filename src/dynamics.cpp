@@ -359,13 +359,13 @@ void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* ou
 
 void ReducedDynamics::PrepareShapes(std::span<const double> times) {
   if (rigid_) return;
+  // room for all of them, so that no claim below clears the entries claimed before it
+  assert(times.size() <= kShapeCache / 2);
+  if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
   if (!common_) {
     for (double t : times) ShapeAt(t);
     return;
   }
-  // room for all of them, so that no claim below clears the entries claimed before it
-  assert(times.size() <= kShapeCache / 2);
-  if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
   double todo[kShapeBatch];
   ShapeTerms* entries[kShapeBatch];
   int m = 0;

@@ -80,7 +80,7 @@ class ReducedDynamics {
   };
   // Remembered times: an open-addressing table (linear probing from a hash of the time's bits),
   // cleared when half full, so that a lookup is one or two compares.
-  static constexpr int kShapeCacheBits = 6;
+  static constexpr int kShapeCacheBits = 7;
   static constexpr int kShapeCache = 1 << kShapeCacheBits;
   // the entry remembered for time t, or nullptr
   const ShapeTerms* Remembered(double t) const;
