@@ -56,7 +56,7 @@ void ReducedDynamics::ForgetShapes() {
   cache_used_ = 0;
 }
 
-const ReducedDynamics::ShapeTerms* ReducedDynamics::Remembered(double t) const {
+inline const ReducedDynamics::ShapeTerms* ReducedDynamics::Remembered(double t) const {
   // the table is at most half full, so a free entry (NaN) ends every probe
   for (int k = FirstSlot(t, kShapeCacheBits);; k = (k + 1) % kShapeCache) {
     if (cache_t_[k] == t) return &cache_[k];
@@ -273,8 +273,12 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
   return fit;
 }
 
-const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
+inline const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
   if (const ShapeTerms* known = Remembered(t)) return *known;
+  return NewShapeAt(t);
+}
+
+const ReducedDynamics::ShapeTerms& ReducedDynamics::NewShapeAt(double t) {
   ShapeTerms& entry = *Claim(t);
   if (common_) {
     ShapeTerms* const out = &entry;
@@ -393,8 +397,10 @@ Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {
   ++evaluations_;
+  // the shape terms before the state is loaded, so that no register need survive the lookup
+  const ShapeTerms* shape = rigid_ ? nullptr : &ShapeAt(t);
   const Eigen::Vector3d L(x[0], x[1], x[2]);
-  const Eigen::Vector3d W = OmegaOfScaled(L, t);
+  const Eigen::Vector3d W = shape ? Eigen::Vector3d(shape->J_B * L - shape->b_B) : J_rigid_ * L;
   const Eigen::Vector3d Ldot = L.cross(W);
   dxdt[0] = Ldot.x();
   dxdt[1] = Ldot.y();

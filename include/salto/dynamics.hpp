@@ -88,6 +88,8 @@ class ReducedDynamics {
   ShapeTerms* Claim(double t);
   void ForgetShapes();
   const ShapeTerms& ShapeAt(double t);
+  // ShapeAt for a time not remembered: computed and remembered (ShapeAt's hit stays inline)
+  const ShapeTerms& NewShapeAt(double t);
   // The terms of the common angle at the n <= kShapeBatch times t[i] into *out[i], one formula
   // step at a time over all times (ShapeAt's and PrepareShapes' one code, so the same bits).
   static constexpr int kShapeBatch = 16;
