@@ -538,15 +538,29 @@ terms as one vectorised 15x5 matrix each and one profile evaluation for moves of
 (human 4 twists -5.5 %); the first step of the flight from Hairer, Norsett and Wanner's starting
 step estimate instead of 1e-3 s (455 -> 431 evaluations, -4.4 %).
 
+Later on 2026-12-16 (instructions per dive by callgrind, the one-arm dive 407 k -> 364 k, -10.4 %;
+the designed 3-twist human dive 647 k -> 610 k, -5.7 %; wall time in one process, A against B
+alternately, one-arm -14 %): the shape terms of all of a step's stage times computed together
+before its stages (`ReducedDynamics::PrepareShapes`), for the common angle as a structure of
+arrays that the compiler vectorises; a branch-free sine and cosine (`src/detail/sincos.hpp`,
+within 0.8 ulp, tested against extended precision) instead of glibc's in the hot paths; the
+remembered stage times in a hashed table instead of a scan; the right-hand side's lookup inline
+and ahead of the state's loads.
+
 Where the one-arm dive's time goes now (callgrind): ~29 accepted and 4 rejected rkf78 steps, ~26
 of them in the two 0.25 s arm moves, where the error control, not `max_step_angle`, sets the step
-(~0.02 s at rtol 1e-10; doubling `max_step_angle` saves one step). A step there costs ~8 k
-instructions: 9 shape evaluations (two sine-cosine pairs, ~130 instructions each, the fitted sums
-and the inverse: ~450), 13 right-hand sides (~80), rkf78's algebra on 8 components (~1.5 k) and
-the driver's bookkeeping (norms, projection, the unwrapped angles: ~0.9 k). Per dive ~35 k more go
-to the stage set-up (the limb fits) and ~20 k to the closed-form stage's sub-samples. The 30 us
-target needs the step count or the cost per step halved again: a method of higher order with few
-distinct stage times, or fewer, cheaper trigonometric evaluations of the moves.
+(~0.02 s at rtol 1e-10; doubling `max_step_angle` saves one step). A step there costs ~7 k
+instructions: 9 new shape evaluations (~350 each: the profile's and the angle's sine and cosine,
+the 9x5 fitted sums, the symmetric inverse), 13 right-hand sides (~100 with the lookup), rkf78's
+algebra on 8 components (~1.8 k) and the driver's bookkeeping (norms, projection, the unwrapped
+angles: ~0.9 k). Per dive ~40 k more go to the stage set-up (the limb fits) and ~35 k to the
+closed-form stage (its set-up and sub-samples). The profile is flat now: the 30 us target needs
+fewer steps (a method of higher order with few distinct stage times) rather than cheaper parts.
+
+The machines differ: this one-arm dive took 47 us on 2026-12-12's machine and 79-87 us on
+2026-12-16's with the same code, and on the latter a loop of dependent integer additions (one
+cycle each) ran at 0.6 to 1.3 G iterations per second within one hour, so wall times there are
+only comparable within one process and one run; instruction counts are comparable everywhere.
 
 Tried and measured, not kept: Chebyshev interpolation of I^-1(t) and I^-1 A(t) per moving stage
 (more segment sums to fit than the integration makes); Boost.Odeint's variable-order
@@ -556,7 +570,10 @@ PI step-size controller (no rejections, but more steps for a smaller error: no g
 against glibc's 28 ns here); Prince and Dormand's RK8(7)13M pair through odeint's generic stepper
 (as many evaluations as rkf78 for the same error on the one-arm dive, 548 at rtol 1e-10 for
 3.1e-10 rad against rkf78's 509 at 1e-11 for 2.6e-10 rad, and 11 new stage times per step
-against 9). Verner's 9(8) pair was not tried: its 16 stages fall on 15 distinct times.
+against 9); a more cautious step increase than odeint's (safety factor 0.8 instead of 0.9, fewer
+rejections: 6 % fewer evaluations at rtol 1e-10 but more at 1e-12 and larger errors at 1e-8, the
+same work-precision curve). Verner's 9(8) pair was not tried: its 16 stages fall on 15 distinct
+times.
 """
 
 

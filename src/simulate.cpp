@@ -36,11 +36,6 @@ constexpr IntegratorInfo kIntegrators[] = {
     {Integrator::kBulirschStoer, "bulirsch_stoer", "Bulirsch-Stoer extrapolation"},
 };
 
-// The distinct nodes c_k of odeint's rkf78 (rk78_coefficients_c without its repeats), as
-// odeint computes them, so that t + c_k h here and in the stepper are the same doubles.
-constexpr std::array<double, 10> kRkf78Nodes = {2.0 / 27, 1.0 / 9, 1.0 / 6, 5.0 / 12, 1.0 / 2,
-                                                5.0 / 6,  2.0 / 3, 1.0 / 3, 1.0,      0.0};
-
 // Whether controlled stepper C steps with rkf78.
 template <class C>
 constexpr bool IsRkf78() {
@@ -168,8 +163,9 @@ class Driver {
   // time alone (ReducedDynamics::PrepareShapes). Other methods evaluate as they go.
   void PrepareStep(double t, double h) {
     if constexpr (IsRkf78<Controlled>()) {
-      std::array<double, kRkf78Nodes.size()> times;
-      for (size_t k = 0; k < times.size(); ++k) times[k] = t + kRkf78Nodes[k] * h;
+      static_assert(sizeof(rkf78_nodes_) == kRkf78Stages * sizeof(double));
+      std::array<double, kRkf78Stages> times;
+      for (int k = 0; k < kRkf78Stages; ++k) times[k] = t + rkf78_nodes_[k] * h;
       system_.PrepareShapes(times);
     }
   }
@@ -347,6 +343,9 @@ class Driver {
     ++next_sample_;
   }
 
+  // odeint's rkf78 nodes c_k themselves, so that t + c_k h are the doubles its stages use
+  static constexpr int kRkf78Stages = 13;
+  const odeint::rk78_coefficients_c<double> rkf78_nodes_;
   const Dive& dive_;
   const SimulateOptions& options_;
   ReducedDynamics& system_;
