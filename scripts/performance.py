@@ -494,8 +494,9 @@ trigonometric polynomial of degree 2 in its angle, fitted exactly per interval; 
 of a stage swings limbs alike (the same timing and profile, spans equal up to sign: the
 one-armed diver), the whole body's I and A / u' are fitted in the one common angle u, and the
 segment sums are not made at all during the stage. Integrators ask
-for the shape terms I^-1 and I^-1 A at repeated times (rkf78's 13 stages lie on 10), and the last
-16 are remembered.
+for the shape terms I^-1 and I^-1 A at repeated times (rkf78's 13 stages lie on 10), which are
+remembered (a hashed table of times); before each rkf78 step the driver has those of all its stage
+times computed together, which for the common angle the compiler vectorises.
 
 ## salto against Simbody at equal final accuracy
 
