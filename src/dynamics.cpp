@@ -166,6 +166,14 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   posed_.clear();
   for (int i = 0; i < n; ++i)
     if (posed[i]) posed_.push_back(i);
+  // each swung body's move, when every moving coordinate swings one body with a move
+  swung_moves_.clear();
+  if (composites_.empty() && moving_coordinates_.empty() && posed_.empty() &&
+      moves_.size() == swung_.size())
+    for (const SwungBody& b : swung_)
+      for (const auto& [c, piece] : moves_)
+        if (c == b.coordinate) swung_moves_.push_back(&piece);
+  if (swung_moves_.size() != swung_.size()) swung_moves_.clear();
   common_ = FitCommonAngle();
 }
 
@@ -223,18 +231,11 @@ void ReducedDynamics::AddSwungTerms(const SwungTerms& v, MassSums* sums) const {
 }
 
 std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
-  if (swung_.empty() || !composites_.empty() || !moving_coordinates_.empty() ||
-      moves_.size() != swung_.size())
-    return std::nullopt;
+  if (swung_moves_.empty()) return std::nullopt;
   // each swung coordinate's move, and its sign against the first
   std::vector<std::array<double, 3>> from_sign;  // cos, sin of q at the move's start; sigma
-  const MovePiece* first = nullptr;
-  for (const SwungBody& b : swung_) {
-    const MovePiece* piece = nullptr;
-    for (const auto& [c, p] : moves_)
-      if (c == b.coordinate) piece = &p;
-    if (!piece) return std::nullopt;
-    if (!first) first = piece;
+  const MovePiece* first = swung_moves_.front();
+  for (const MovePiece* piece : swung_moves_) {
     // spans written in degrees differ in the last bits once converted: an angle off by a few
     // rounding errors is a rounding error
     const double span = piece->to - piece->from, span0 = first->to - first->from;
@@ -280,9 +281,13 @@ inline const ReducedDynamics::ShapeTerms& ReducedDynamics::ShapeAt(double t) {
 
 const ReducedDynamics::ShapeTerms& ReducedDynamics::NewShapeAt(double t) {
   ShapeTerms& entry = *Claim(t);
+  ShapeTerms* const out = &entry;
   if (common_) {
-    ShapeTerms* const out = &entry;
     CommonShapes(&t, 1, &out);
+    return entry;
+  }
+  if (!swung_moves_.empty()) {
+    SwungShapes(&t, 1, &out);
     return entry;
   }
   // only the moving coordinates and the posed segments: the others keep the values of
@@ -328,22 +333,34 @@ void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* ou
   double u[kShapeBatch], udot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
   common_->u.Evaluate(t, n, u, udot);
   detail::SinCos(u, n, s, c);
+  double c2[kShapeBatch], s2[kShapeBatch];  // cos 2u, sin 2u
+  for (int i = 0; i < n; ++i) {
+    c2[i] = c[i] * c[i] - s[i] * s[i];
+    s2[i] = 2 * s[i] * c[i];
+  }
   // rows of CommonAngle::terms at each time: I_Cm_B xx, yy, zz, xy, xz, yz, A_B / u'
   double v[9][kShapeBatch];
   const Eigen::Matrix<double, 9, 5>& T = common_->terms;
   for (int r = 0; r < 9; ++r)
     for (int i = 0; i < n; ++i)
-      v[r][i] = T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * (c[i] * c[i] - s[i] * s[i]) +
-                T(r, 4) * (2 * s[i] * c[i]);
+      v[r][i] = T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * c2[i] + T(r, 4) * s2[i];
+  double A[3][kShapeBatch];
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < n; ++i) A[k][i] = udot[i] * v[6 + k][i];
+  StoreShapes(v, A, n, out);
+}
+
+void ReducedDynamics::StoreShapes(const double (*I)[kShapeBatch], const double (*A)[kShapeBatch],
+                                  int n, ShapeTerms* const* out) const {
   // the symmetric inverse by cofactors (as Eigen's 3x3 inverse), times l_ref into J, and
   // b = I^-1 A
   double J[6][kShapeBatch], b[3][kShapeBatch];
   for (int i = 0; i < n; ++i) {
-    const double xx = v[0][i], yy = v[1][i], zz = v[2][i], xy = v[3][i], xz = v[4][i], yz = v[5][i];
+    const double xx = I[0][i], yy = I[1][i], zz = I[2][i], xy = I[3][i], xz = I[4][i], yz = I[5][i];
     const double cxx = yy * zz - yz * yz, cxy = xz * yz - xy * zz, cxz = xy * yz - xz * yy;
     const double cyy = xx * zz - xz * xz, cyz = xy * xz - xx * yz, czz = xx * yy - xy * xy;
     const double inv_det = 1 / (xx * cxx + xy * cxy + xz * cxz);
-    const double ax = udot[i] * v[6][i], ay = udot[i] * v[7][i], az = udot[i] * v[8][i];
+    const double ax = A[0][i], ay = A[1][i], az = A[2][i];
     b[0][i] = inv_det * (cxx * ax + cxy * ay + cxz * az);
     b[1][i] = inv_det * (cxy * ax + cyy * ay + cyz * az);
     b[2][i] = inv_det * (cxz * ax + cyz * ay + czz * az);
@@ -361,12 +378,61 @@ void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* ou
   }
 }
 
+void ReducedDynamics::SwungShapes(const double* t, int n, ShapeTerms* const* out) const {
+  assert(!swung_moves_.empty() && n <= kShapeBatch);
+  // the swung bodies' summed terms (rows as SwungTerms) at each time, body by body, one step of
+  // the formula at a time over all times, so that the loops vectorise
+  double sum[15][kShapeBatch];
+  for (int r = 0; r < 15; ++r) std::fill_n(sum[r], n, 0.0);
+  for (size_t k = 0; k < swung_.size(); ++k) {
+    double q[kShapeBatch], qdot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
+    double c2[kShapeBatch], s2[kShapeBatch];
+    swung_moves_[k]->Evaluate(t, n, q, qdot);
+    detail::SinCos(q, n, s, c);
+    for (int i = 0; i < n; ++i) {
+      c2[i] = c[i] * c[i] - s[i] * s[i];
+      s2[i] = 2 * s[i] * c[i];
+    }
+    const Eigen::Matrix<double, 15, 5>& T = swung_[k].terms;
+    auto at = [&](int r, int i) {
+      return T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * c2[i] + T(r, 4) * s2[i];
+    };
+    for (int r = 0; r < 9; ++r)
+      for (int i = 0; i < n; ++i) sum[r][i] += at(r, i);
+    // the momenta's rows, per unit rate
+    for (int r = 9; r < 15; ++r)
+      for (int i = 0; i < n; ++i) sum[r][i] += qdot[i] * at(r, i);
+  }
+  // Theorem 2 from the sums about P (MassSums::Finish's formulas, over all times): with
+  // d = first / m and c' = linear / m, I = second - m (|d|^2 1 - d d^T), A = angular - m d x c'
+  const MassSums& f = static_sums_;
+  const double m = f.mass + swung_mass_;
+  double I[6][kShapeBatch], A[3][kShapeBatch];
+  for (int i = 0; i < n; ++i) {
+    const double dx = (f.first.x() + sum[0][i]) / m, dy = (f.first.y() + sum[1][i]) / m,
+                 dz = (f.first.z() + sum[2][i]) / m;
+    const double vx = (f.linear.x() + sum[9][i]) / m, vy = (f.linear.y() + sum[10][i]) / m,
+                 vz = (f.linear.z() + sum[11][i]) / m;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    I[0][i] = (f.second(0, 0) + sum[3][i]) - m * (d2 - dx * dx);
+    I[1][i] = (f.second(1, 1) + sum[4][i]) - m * (d2 - dy * dy);
+    I[2][i] = (f.second(2, 2) + sum[5][i]) - m * (d2 - dz * dz);
+    I[3][i] = (f.second(0, 1) + sum[6][i]) + m * dx * dy;
+    I[4][i] = (f.second(0, 2) + sum[7][i]) + m * dx * dz;
+    I[5][i] = (f.second(1, 2) + sum[8][i]) + m * dy * dz;
+    A[0][i] = (f.angular.x() + sum[12][i]) - m * (dy * vz - dz * vy);
+    A[1][i] = (f.angular.y() + sum[13][i]) - m * (dz * vx - dx * vz);
+    A[2][i] = (f.angular.z() + sum[14][i]) - m * (dx * vy - dy * vx);
+  }
+  StoreShapes(I, A, n, out);
+}
+
 void ReducedDynamics::PrepareShapes(std::span<const double> times) {
   if (rigid_) return;
   // room for all of them, so that no claim below clears the entries claimed before it
   assert(times.size() <= kShapeCache / 2);
   if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
-  if (!common_) {
+  if (!common_ && swung_moves_.empty()) {
     for (double t : times) ShapeAt(t);
     return;
   }
@@ -378,11 +444,11 @@ void ReducedDynamics::PrepareShapes(std::span<const double> times) {
     todo[m] = t;
     entries[m++] = Claim(t);
     if (m == kShapeBatch) {
-      CommonShapes(todo, m, entries);
+      BatchShapes(todo, m, entries);
       m = 0;
     }
   }
-  CommonShapes(todo, m, entries);
+  BatchShapes(todo, m, entries);
 }
 
 inline Eigen::Vector3d ReducedDynamics::OmegaOfScaled(const Eigen::Vector3d& l, double t) {

@@ -62,12 +62,6 @@ void MovePiece::Progress(double t, double* f, double* df) const {
   ProfileShape(profile, std::clamp((t - at) / duration, 0.0, 1.0), f, df);
 }
 
-void MovePiece::AtProgress(double f, double df, double* q, double* qdot) const {
-  const double span = to - from;
-  *q = from + span * f;
-  *qdot = span * df / duration;
-}
-
 void MovePiece::Evaluate(double t, double* q, double* qdot) const {
   double f, df;
   Progress(t, &f, &df);

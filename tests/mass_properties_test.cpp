@@ -182,9 +182,10 @@ TEST(MassProperties, SumsAboutAPointEqualTheDirectTheoremTwo) {
 // The right-hand side sums the fixed part of the body once per interval and carries each
 // driven segment with the segments welded below it as one body: its Omega must be the one of
 // the full computation at every time of every interval.
-// Returns how many intervals used composites with kinematics, swung bodies and one common angle.
+// Returns how many intervals used composites with kinematics, swung bodies, one common angle and
+// swung limbs alone.
 struct FastPaths {
-  int composite = 0, swung = 0, common = 0;
+  int composite = 0, swung = 0, common = 0, limbs_only = 0;
 };
 FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   FastPaths used;
@@ -200,6 +201,7 @@ FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
     used.composite += rhs.num_composites() > 0;
     used.swung += rhs.num_swung_bodies() > 0;
     used.common += rhs.common_angle();
+    used.limbs_only += rhs.limbs_only();
     for (double f : {0.0, 0.3, 0.7, 1.0}) {
       const double t = b[k] + f * (b[k + 1] - b[k]);
       dive.motion.Evaluate(t, ws.q.data(), ws.qdot.data(),
@@ -223,10 +225,12 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
     used.composite += u.composite;
     used.swung += u.swung;
     used.common += u.common;
+    used.limbs_only += u.limbs_only;
   }
   EXPECT_GT(used.composite, 0);  // every path was taken
   EXPECT_GT(used.swung, 0);
   EXPECT_GT(used.common, 0);
+  EXPECT_GT(used.limbs_only, 0);
 }
 
 // The human examples move whole limbs at the shoulders and hips: welded forearms, hands,
@@ -237,6 +241,7 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
     const auto counts = ExpectFastOmegaEqualsTheFullComputation(
         io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
     EXPECT_GT(counts.swung, 0);  // the limbs swing at the shoulders and hips
+    EXPECT_GT(counts.limbs_only, 0);
   }
 }
 
@@ -316,14 +321,15 @@ TEST(MassProperties, RememberedShapeTermsAreThoseOfTheirTime) {
 
 // Shape terms prepared ahead for a batch of times (an rkf78 step's, more than one batch's worth,
 // a repeat) are the bits that evaluating each time alone gives, each distinct time computed
-// once: on the common-angle path, which prepares them together, and on the general one.
+// once: on the common-angle and the limbs-only paths, which compute them together, and on the
+// general one.
 TEST(MassProperties, PreparedShapeTermsAreTheBitsOfOneTimeAtATime) {
   std::mt19937_64 rng(81);
   testing::RandomDiveOptions o;
   o.segments = 6;
   const Dive one_arm = io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) +
                                         "/examples/one_arm_1.5_somersaults_2_twists.yaml");
-  int common = 0, general = 0;
+  int common = 0, limbs = 0, general = 0;
   std::vector<Dive> dives = {one_arm};
   for (int i = 0; i < 4; ++i) dives.push_back(testing::RandomDive(rng, o));
   for (const Dive& dive : dives) {
@@ -335,7 +341,7 @@ TEST(MassProperties, PreparedShapeTermsAreTheBitsOfOneTimeAtATime) {
     for (size_t k = 0; k + 1 < b.size(); ++k) {
       prepared.SetInterval(b[k], b[k + 1]);
       if (prepared.interval_is_rigid()) continue;
-      (prepared.common_angle() ? common : general) += 1;
+      (prepared.common_angle() ? common : prepared.limbs_only() ? limbs : general) += 1;
       // 21 times (one of them twice) across the interval, the ends included
       std::vector<double> times;
       for (int i = 0; i <= 20; ++i) times.push_back(b[k] + (b[k + 1] - b[k]) * i / 20.0);
@@ -351,6 +357,7 @@ TEST(MassProperties, PreparedShapeTermsAreTheBitsOfOneTimeAtATime) {
     }
   }
   EXPECT_GE(common, 2);  // the one-armed diver's two moves at least
+  EXPECT_GT(limbs, 0);
   EXPECT_GT(general, 0);
 }
 

@@ -68,6 +68,10 @@ class ReducedDynamics {
   int num_swung_bodies() const { return static_cast<int>(swung_.size()); }
   /// True when the current interval's shape terms come from one common angle (below).
   bool common_angle() const { return common_.has_value(); }
+  /// True when the current interval's moving bodies are all swung limbs with moves of their own
+  /// (no composites, no measured angles) but no common angle: their terms are summed for many
+  /// times at once.
+  bool limbs_only() const { return !swung_moves_.empty() && !common_; }
   /// How often the segment sums of Theorem 2 were made (once per distinct time of a move).
   long shape_evaluations() const { return shape_evaluations_; }
 
@@ -94,6 +98,19 @@ class ReducedDynamics {
   // step at a time over all times (ShapeAt's and PrepareShapes' one code, so the same bits).
   static constexpr int kShapeBatch = 16;
   void CommonShapes(const double* t, int n, ShapeTerms* const* out) const;
+  // The same when every moving coordinate swings one body with a move of its own (swung_moves_
+  // not empty): the limbs' terms over all times, then Theorem 2's sums per time.
+  void SwungShapes(const double* t, int n, ShapeTerms* const* out) const;
+  // From I_Cm_B's xx, yy, zz, xy, xz, yz (kg m^2) and A_B (kg m^2/s) at n times, l_ref I^-1 and
+  // I^-1 A into *out[i]
+  void StoreShapes(const double (*I)[kShapeBatch], const double (*A)[kShapeBatch], int n,
+                   ShapeTerms* const* out) const;
+  void BatchShapes(const double* t, int n, ShapeTerms* const* out) const {
+    if (common_)
+      CommonShapes(t, n, out);
+    else
+      SwungShapes(t, n, out);
+  }
 
   const BodyModel& model_;
   const Motion& motion_;
@@ -150,6 +167,8 @@ class ReducedDynamics {
   double swung_mass_ = 0;                // kg
   std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
   std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
+  // each swung body's move, when every moving coordinate swings one body with a move; else empty
+  std::vector<const MovePiece*> swung_moves_;
   std::optional<CommonAngle> common_;
   // times (s) and terms remembered, apart so that a lookup compares contiguous times; NaN marks
   // a free entry (it equals no time)

@@ -45,7 +45,11 @@ struct MovePiece {
   /// and profile share them.
   void Progress(double t, double* f, double* df) const;
   /// Angle (rad) and rate (rad/s) at progress f and df/ds (Evaluate is Progress, then this).
-  void AtProgress(double f, double df, double* q, double* qdot) const;
+  void AtProgress(double f, double df, double* q, double* qdot) const {
+    const double span = to - from;
+    *q = from + span * f;
+    *qdot = span * df / duration;
+  }
   /// Same start, duration and profile: the same Progress at every time.
   bool SameTiming(const MovePiece& other) const {
     return at == other.at && duration == other.duration && profile == other.profile;
