@@ -384,10 +384,14 @@ void ReducedDynamics::SwungShapes(const double* t, int n, ShapeTerms* const* out
   // the formula at a time over all times, so that the loops vectorise
   double sum[15][kShapeBatch];
   for (int r = 0; r < 15; ++r) std::fill_n(sum[r], n, 0.0);
+  // limbs often move together: moves of the same timing share the profile's values
+  double p[kShapeBatch], dp[kShapeBatch];
   for (size_t k = 0; k < swung_.size(); ++k) {
+    const MovePiece& piece = *swung_moves_[k];
+    if (k == 0 || !piece.SameTiming(*swung_moves_[k - 1])) piece.Progress(t, n, p, dp);
     double q[kShapeBatch], qdot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
     double c2[kShapeBatch], s2[kShapeBatch];
-    swung_moves_[k]->Evaluate(t, n, q, qdot);
+    for (int i = 0; i < n; ++i) piece.AtProgress(p[i], dp[i], &q[i], &qdot[i]);
     detail::SinCos(q, n, s, c);
     for (int i = 0; i < n; ++i) {
       c2[i] = c[i] * c[i] - s[i] * s[i];

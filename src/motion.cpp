@@ -68,20 +68,35 @@ void MovePiece::Evaluate(double t, double* q, double* qdot) const {
   AtProgress(f, df, q, qdot);
 }
 
+void MovePiece::Progress(const double* t, int n, double* f, double* df) const {
+  // ProfileShape over all times, one step at a time (the loops vectorise)
+  for (int i = 0; i < n; ++i) f[i] = std::clamp((t[i] - at) / duration, 0.0, 1.0);
+  switch (profile) {
+    case Profile::kCosine:
+      // pi s into f, its cosine into f and its sine into df
+      for (int i = 0; i < n; ++i) f[i] *= std::numbers::pi;
+      detail::SinCos(f, n, df, f);
+      for (int i = 0; i < n; ++i) {
+        f[i] = 0.5 * (1 - f[i]);
+        df[i] = 0.5 * std::numbers::pi * df[i];
+      }
+      return;
+    case Profile::kQuintic:
+      for (int i = 0; i < n; ++i) {
+        const double s = f[i];
+        f[i] = s * s * s * (10 - 15 * s + 6 * s * s);
+        df[i] = 30 * s * s * (1 - s) * (1 - s);
+      }
+      return;
+    case Profile::kLinear:
+      break;
+  }
+  for (int i = 0; i < n; ++i) df[i] = 1;
+}
+
 void MovePiece::Evaluate(const double* t, int n, double* q, double* qdot) const {
-  if (profile != Profile::kCosine) {
-    for (int i = 0; i < n; ++i) Evaluate(t[i], &q[i], &qdot[i]);
-    return;
-  }
-  // ProfileShape's cosine and AtProgress, one step at a time over all times (they vectorise):
-  // pi s into q, then its cosine into q and its sine into qdot
-  for (int i = 0; i < n; ++i)
-    q[i] = std::numbers::pi * std::clamp((t[i] - at) / duration, 0.0, 1.0);
-  detail::SinCos(q, n, qdot, q);
-  for (int i = 0; i < n; ++i) {
-    const double f = 0.5 * (1 - q[i]), df = 0.5 * std::numbers::pi * qdot[i];
-    AtProgress(f, df, &q[i], &qdot[i]);
-  }
+  Progress(t, n, q, qdot);
+  for (int i = 0; i < n; ++i) AtProgress(q[i], qdot[i], &q[i], &qdot[i]);
 }
 
 Motion::~Motion() = default;

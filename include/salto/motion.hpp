@@ -44,6 +44,8 @@ struct MovePiece {
   /// q = from + (to - from) f and qdot = (to - from) df / duration: moves of the same timing
   /// and profile share them.
   void Progress(double t, double* f, double* df) const;
+  /// Progress at the n times t[i], into f[i] and df[i] (the same values, computed together).
+  void Progress(const double* t, int n, double* f, double* df) const;
   /// Angle (rad) and rate (rad/s) at progress f and df/ds (Evaluate is Progress, then this).
   void AtProgress(double f, double df, double* q, double* qdot) const {
     const double span = to - from;
