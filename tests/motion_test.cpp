@@ -60,6 +60,28 @@ TEST(Motion, ProfilesHitTheirClosedForms) {
   EXPECT_DOUBLE_EQ(v[0], 0.0);
 }
 
+// A move evaluated at many times at once gives the bits of one time at a time, for every
+// profile, before, inside and after the move.
+TEST(Motion, MoveAtManyTimesIsTheMoveAtEach) {
+  for (Profile profile : {Profile::kCosine, Profile::kQuintic, Profile::kLinear}) {
+    const MovePiece piece{0.3, 0.25, 0.5, -1.2, profile};
+    std::vector<double> t;
+    for (int i = 0; i <= 16; ++i) t.push_back(0.25 + 0.35 * i / 16);
+    std::vector<double> q(t.size()), qdot(t.size()), f(t.size()), df(t.size());
+    piece.Evaluate(t.data(), static_cast<int>(t.size()), q.data(), qdot.data());
+    piece.Progress(t.data(), static_cast<int>(t.size()), f.data(), df.data());
+    for (size_t i = 0; i < t.size(); ++i) {
+      double q1, qdot1, f1, df1;
+      piece.Evaluate(t[i], &q1, &qdot1);
+      piece.Progress(t[i], &f1, &df1);
+      EXPECT_EQ(q[i], q1) << t[i];
+      EXPECT_EQ(qdot[i], qdot1) << t[i];
+      EXPECT_EQ(f[i], f1) << t[i];
+      EXPECT_EQ(df[i], df1) << t[i];
+    }
+  }
+}
+
 TEST(Motion, RateIsTheDerivativeOfTheAngle) {
   const BodyModel body = TwoSegments();
   const Motion m = Motion::Build(
@@ -139,11 +161,11 @@ TEST(Motion, TheMoveDuringAnIntervalIsTheMotionThere) {
   measured.coordinate = "b";
   measured.sampled = true;
   measured.samples = {{0.2, 0.5, 0.9}, {0.0, 0.4, 0.1}};
-  const Motion m = Motion::Build(
-      body, {Moves("a", 0.3,
-                   {{0.1, 0.3, 1.0, Profile::kCosine}, {0.4, 0.2, -0.5, Profile::kLinear},
-                    {0.8, 0.4, 0.2, Profile::kQuintic}}),
-             measured});
+  const Motion m = Motion::Build(body, {Moves("a", 0.3,
+                                              {{0.1, 0.3, 1.0, Profile::kCosine},
+                                               {0.4, 0.2, -0.5, Profile::kLinear},
+                                               {0.8, 0.4, 0.2, Profile::kQuintic}}),
+                                        measured});
   std::vector<double> b = m.Breakpoints(0, 1.5);
   b.insert(b.begin(), 0.0);
   b.push_back(1.5);
