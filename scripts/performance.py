@@ -539,14 +539,16 @@ terms as one vectorised 15x5 matrix each and one profile evaluation for moves of
 (human 4 twists -5.5 %); the first step of the flight from Hairer, Norsett and Wanner's starting
 step estimate instead of 1e-3 s (455 -> 431 evaluations, -4.4 %).
 
-Later on 2026-12-16 (instructions per dive by callgrind, the one-arm dive 407 k -> 364 k, -10.4 %;
-the designed 3-twist human dive 647 k -> 610 k, -5.7 %; wall time in one process, A against B
-alternately, one-arm -14 %): the shape terms of all of a step's stage times computed together
-before its stages (`ReducedDynamics::PrepareShapes`), for the common angle as a structure of
-arrays that the compiler vectorises; a branch-free sine and cosine (`src/detail/sincos.hpp`,
-within 0.8 ulp, tested against extended precision) instead of glibc's in the hot paths; the
-remembered stage times in a hashed table instead of a scan; the right-hand side's lookup inline
-and ahead of the state's loads.
+Later on 2026-12-16 (instructions per dive by callgrind, before -> after: one-arm 407 k -> 363 k,
+-11 %; designed 3-twist human 647 k -> 538 k, -17 %; 4-twist human 796 k -> 665 k; pike 790 k ->
+725 k; wall time in one process, A against B alternately, one-arm -14 %): the shape terms of all
+of a step's stage times computed together before its stages (`ReducedDynamics::PrepareShapes`),
+as structures of arrays that the compiler vectorises, both for the common angle and when every
+moving body is a swung limb with a move of its own (the designed human dives' arms of different
+spans, the pike's arms and legs), the moves' profiles likewise; a branch-free sine and cosine
+(`src/detail/sincos.hpp`, within 0.8 ulp, tested against extended precision) instead of glibc's
+in the hot paths; the remembered stage times in a hashed table instead of a scan; the right-hand
+side's lookup inline and ahead of the state's loads.
 
 Where the one-arm dive's time goes now (callgrind): ~29 accepted and 4 rejected rkf78 steps, ~26
 of them in the two 0.25 s arm moves, where the error control, not `max_step_angle`, sets the step
@@ -555,7 +557,9 @@ instructions: 9 new shape evaluations (~350 each: the profile's and the angle's 
 the 9x5 fitted sums, the symmetric inverse), 13 right-hand sides (~100 with the lookup), rkf78's
 algebra on 8 components (~1.8 k) and the driver's bookkeeping (norms, projection, the unwrapped
 angles: ~0.9 k). Per dive ~40 k more go to the stage set-up (the limb fits) and ~35 k to the
-closed-form stage (its set-up and sub-samples). The profile is flat now: the 30 us target needs
+closed-form stage (its set-up and sub-samples). In the human dives the stage set-up is a quarter
+of the instructions (the pike's 16 limb fits, five kinematics passes each): fitting the limbs'
+terms from their joint axes in closed form (Rodrigues' formula) would remove most of it. The profile is flat now: the 30 us target needs
 fewer steps (a method of higher order with few distinct stage times) rather than cheaper parts.
 
 The machines differ: this one-arm dive took 47 us on 2026-12-12's machine and 79-87 us on

@@ -434,7 +434,12 @@ void ReducedDynamics::SwungShapes(const double* t, int n, ShapeTerms* const* out
 void ReducedDynamics::PrepareShapes(std::span<const double> times) {
   if (rigid_) return;
   // room for all of them, so that no claim below clears the entries claimed before it
-  assert(times.size() <= kShapeCache / 2);
+  constexpr size_t kRoom = kShapeCache / 2;
+  if (times.size() > kRoom) {
+    PrepareShapes(times.first(kRoom));
+    PrepareShapes(times.subspan(kRoom));
+    return;
+  }
   if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
   if (!common_ && swung_moves_.empty()) {
     for (double t : times) ShapeAt(t);

@@ -342,18 +342,26 @@ TEST(MassProperties, PreparedShapeTermsAreTheBitsOfOneTimeAtATime) {
       prepared.SetInterval(b[k], b[k + 1]);
       if (prepared.interval_is_rigid()) continue;
       (prepared.common_angle() ? common : prepared.limbs_only() ? limbs : general) += 1;
-      // 21 times (one of them twice) across the interval, the ends included
-      std::vector<double> times;
-      for (int i = 0; i <= 20; ++i) times.push_back(b[k] + (b[k + 1] - b[k]) * i / 20.0);
-      times.push_back(times[7]);
-      const long before = prepared.shape_evaluations();
-      prepared.PrepareShapes(times);
-      EXPECT_EQ(prepared.shape_evaluations() - before, 21);
-      for (double t : times) {
-        alone.SetInterval(b[k], b[k + 1]);
-        EXPECT_EQ(prepared.Omega(x, t), alone.Omega(x, t)) << t;
+      // 21 times (one of them twice) across the interval, the ends included, all remembered;
+      // then 81, more than the table holds at once, each still computed once
+      for (int count : {21, 81}) {
+        prepared.SetInterval(b[k], b[k + 1]);
+        std::vector<double> times;
+        for (int i = 0; i < count; ++i)
+          times.push_back(b[k] + (b[k + 1] - b[k]) * i / (count - 1.0));
+        times.insert(times.begin() + 8, times[7]);
+        const long before = prepared.shape_evaluations();
+        prepared.PrepareShapes(times);
+        EXPECT_EQ(prepared.shape_evaluations() - before, count);
+        const long prepared_count = prepared.shape_evaluations();
+        for (double t : times) {
+          alone.SetInterval(b[k], b[k + 1]);
+          EXPECT_EQ(prepared.Omega(x, t), alone.Omega(x, t)) << t;
+        }
+        if (count == 21) {
+          EXPECT_EQ(prepared.shape_evaluations(), prepared_count);
+        }
       }
-      EXPECT_EQ(prepared.shape_evaluations() - before, 21);  // all remembered
     }
   }
   EXPECT_GE(common, 2);  // the one-armed diver's two moves at least

@@ -105,6 +105,7 @@ class ReducedDynamics {
   // I^-1 A into *out[i]
   void StoreShapes(const double (*I)[kShapeBatch], const double (*A)[kShapeBatch], int n,
                    ShapeTerms* const* out) const;
+  // CommonShapes or SwungShapes, whichever this interval takes
   void BatchShapes(const double* t, int n, ShapeTerms* const* out) const {
     if (common_)
       CommonShapes(t, n, out);
