@@ -171,8 +171,8 @@ class ReducedDynamics {
   // each swung body's move, when every moving coordinate swings one body with a move; else empty
   std::vector<const MovePiece*> swung_moves_;
   std::optional<CommonAngle> common_;
-  // times (s) and terms remembered, apart so that a lookup compares contiguous times; NaN marks
-  // a free entry (it equals no time)
+  // times (s) and terms remembered, apart so that a probe reads only times; NaN marks a free
+  // entry (it equals no time)
   std::array<double, kShapeCache> cache_t_;
   std::array<ShapeTerms, kShapeCache> cache_;
   int cache_used_ = 0;
