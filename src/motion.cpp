@@ -11,27 +11,6 @@
 namespace salto {
 namespace {
 
-// Fraction of the move done and its derivative with respect to s, for s in [0, 1].
-void ProfileShape(Profile p, double s, double* f, double* df) {
-  switch (p) {
-    case Profile::kCosine: {
-      double sin_ps, cos_ps;
-      detail::SinCos(std::numbers::pi * s, &sin_ps, &cos_ps);
-      *f = 0.5 * (1 - cos_ps);
-      *df = 0.5 * std::numbers::pi * sin_ps;
-      return;
-    }
-    case Profile::kQuintic:
-      *f = s * s * s * (10 - 15 * s + 6 * s * s);
-      *df = 30 * s * s * (1 - s) * (1 - s);
-      return;
-    case Profile::kLinear:
-      break;
-  }
-  *f = s;
-  *df = 1;
-}
-
 // Two times within the stop tolerance of each other are one time (Motion::kStopTolerance).
 bool Same(double a, double b) {
   return std::abs(a - b) <= Motion::kStopTolerance * std::max(std::abs(a), std::abs(b));
@@ -58,9 +37,7 @@ std::string Num(double x) {
 
 }  // namespace
 
-void MovePiece::Progress(double t, double* f, double* df) const {
-  ProfileShape(profile, std::clamp((t - at) / duration, 0.0, 1.0), f, df);
-}
+void MovePiece::Progress(double t, double* f, double* df) const { Progress(&t, 1, f, df); }
 
 void MovePiece::Evaluate(double t, double* q, double* qdot) const {
   double f, df;
@@ -69,7 +46,8 @@ void MovePiece::Evaluate(double t, double* q, double* qdot) const {
 }
 
 void MovePiece::Progress(const double* t, int n, double* f, double* df) const {
-  // ProfileShape over all times, one step at a time (the loops vectorise)
+  // the fraction of the move done f(s) and df/ds at s = (t - at) / duration in [0, 1], one step
+  // at a time over all times (the loops vectorise)
   for (int i = 0; i < n; ++i) f[i] = std::clamp((t[i] - at) / duration, 0.0, 1.0);
   switch (profile) {
     case Profile::kCosine:
