@@ -34,6 +34,25 @@ Eigen::Matrix<double, 1, 5> FitWeights(double c, double s) {
       .transpose();
 }
 
+// TrigBasis at up to kMax angles, a structure of arrays whose loops vectorise.
+template <int kMax>
+struct TrigBasisBatch {
+  double c[kMax], s[kMax], c2[kMax], s2[kMax];
+  // of the n angles u[i], rad
+  TrigBasisBatch(const double* u, int n) {
+    detail::SinCos(u, n, s, c);
+    for (int i = 0; i < n; ++i) {
+      c2[i] = c[i] * c[i] - s[i] * s[i];
+      s2[i] = 2 * s[i] * c[i];
+    }
+  }
+  // row r of the fitted polynomials T (columns as TrigBasis) at angle i
+  template <class Fit>
+  double At(const Fit& T, int r, int i) const {
+    return T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * c2[i] + T(r, 4) * s2[i];
+  }
+};
+
 }  // namespace
 
 ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref)
@@ -330,20 +349,13 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::NewShapeAt(double t) {
 void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* out) const {
   assert(common_ && n <= kShapeBatch);
   // a structure of arrays, one loop per step of the formula, so that the loops vectorise
-  double u[kShapeBatch], udot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
+  double u[kShapeBatch], udot[kShapeBatch];
   common_->u.Evaluate(t, n, u, udot);
-  detail::SinCos(u, n, s, c);
-  double c2[kShapeBatch], s2[kShapeBatch];  // cos 2u, sin 2u
-  for (int i = 0; i < n; ++i) {
-    c2[i] = c[i] * c[i] - s[i] * s[i];
-    s2[i] = 2 * s[i] * c[i];
-  }
+  const TrigBasisBatch<kShapeBatch> basis(u, n);
   // rows of CommonAngle::terms at each time: I_Cm_B xx, yy, zz, xy, xz, yz, A_B / u'
   double v[9][kShapeBatch];
-  const Eigen::Matrix<double, 9, 5>& T = common_->terms;
   for (int r = 0; r < 9; ++r)
-    for (int i = 0; i < n; ++i)
-      v[r][i] = T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * c2[i] + T(r, 4) * s2[i];
+    for (int i = 0; i < n; ++i) v[r][i] = basis.At(common_->terms, r, i);
   double A[3][kShapeBatch];
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i < n; ++i) A[k][i] = udot[i] * v[6 + k][i];
@@ -389,23 +401,15 @@ void ReducedDynamics::SwungShapes(const double* t, int n, ShapeTerms* const* out
   for (size_t k = 0; k < swung_.size(); ++k) {
     const MovePiece& piece = *swung_moves_[k];
     if (k == 0 || !piece.SameTiming(*swung_moves_[k - 1])) piece.Progress(t, n, p, dp);
-    double q[kShapeBatch], qdot[kShapeBatch], c[kShapeBatch], s[kShapeBatch];
-    double c2[kShapeBatch], s2[kShapeBatch];
+    double q[kShapeBatch], qdot[kShapeBatch];
     for (int i = 0; i < n; ++i) piece.AtProgress(p[i], dp[i], &q[i], &qdot[i]);
-    detail::SinCos(q, n, s, c);
-    for (int i = 0; i < n; ++i) {
-      c2[i] = c[i] * c[i] - s[i] * s[i];
-      s2[i] = 2 * s[i] * c[i];
-    }
+    const TrigBasisBatch<kShapeBatch> basis(q, n);
     const Eigen::Matrix<double, 15, 5>& T = swung_[k].terms;
-    auto at = [&](int r, int i) {
-      return T(r, 0) + T(r, 1) * c[i] + T(r, 2) * s[i] + T(r, 3) * c2[i] + T(r, 4) * s2[i];
-    };
     for (int r = 0; r < 9; ++r)
-      for (int i = 0; i < n; ++i) sum[r][i] += at(r, i);
+      for (int i = 0; i < n; ++i) sum[r][i] += basis.At(T, r, i);
     // the momenta's rows, per unit rate
     for (int r = 9; r < 15; ++r)
-      for (int i = 0; i < n; ++i) sum[r][i] += qdot[i] * at(r, i);
+      for (int i = 0; i < n; ++i) sum[r][i] += qdot[i] * basis.At(T, r, i);
   }
   // Theorem 2 from the sums about P (MassSums::Finish's formulas, over all times): with
   // d = first / m and c' = linear / m, I = second - m (|d|^2 1 - d d^T), A = angular - m d x c'
