@@ -444,7 +444,7 @@ void ReducedDynamics::PrepareShapes(std::span<const double> times) {
     PrepareShapes(times.subspan(kRoom));
     return;
   }
-  if (cache_used_ + static_cast<int>(times.size()) > kShapeCache / 2) ForgetShapes();
+  if (static_cast<size_t>(cache_used_) + times.size() > kRoom) ForgetShapes();
   if (!common_ && swung_moves_.empty()) {
     for (double t : times) ShapeAt(t);
     return;
@@ -464,22 +464,19 @@ void ReducedDynamics::PrepareShapes(std::span<const double> times) {
   BatchShapes(todo, m, entries);
 }
 
-inline Eigen::Vector3d ReducedDynamics::OmegaOfScaled(const Eigen::Vector3d& l, double t) {
-  if (rigid_) return J_rigid_ * l;
-  const ShapeTerms& shape = ShapeAt(t);
-  return shape.J_B * l - shape.b_B;
+inline Eigen::Vector3d ReducedDynamics::OmegaOf(const DiveState& x, double t) {
+  // the shape terms before the state is loaded, so that no register need survive the lookup
+  const ShapeTerms* shape = rigid_ ? nullptr : &ShapeAt(t);
+  const Eigen::Vector3d l(x[0], x[1], x[2]);
+  return shape ? Eigen::Vector3d(shape->J_B * l - shape->b_B) : Eigen::Vector3d(J_rigid_ * l);
 }
 
-Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
-  return OmegaOfScaled(Eigen::Vector3d(x[0], x[1], x[2]), t);
-}
+Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) { return OmegaOf(x, t); }
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {
   ++evaluations_;
-  // the shape terms before the state is loaded, so that no register need survive the lookup
-  const ShapeTerms* shape = rigid_ ? nullptr : &ShapeAt(t);
+  const Eigen::Vector3d W = OmegaOf(x, t);
   const Eigen::Vector3d L(x[0], x[1], x[2]);
-  const Eigen::Vector3d W = shape ? Eigen::Vector3d(shape->J_B * L - shape->b_B) : J_rigid_ * L;
   const Eigen::Vector3d Ldot = L.cross(W);
   dxdt[0] = Ldot.x();
   dxdt[1] = Ldot.y();

@@ -119,8 +119,8 @@ class ReducedDynamics {
   double t1_ = 0;
   bool rigid_ = false;
   Eigen::Matrix3d I_rigid_, J_rigid_;  // I (kg m^2) and l_ref I^-1 of a rigid interval
-  // Omega_B for the scaled momentum l = L_B / l_ref
-  Eigen::Vector3d OmegaOfScaled(const Eigen::Vector3d& l, double t);
+  // Omega_B (rad/s) at state x and time t: Omega's and the right-hand side's one formula
+  Eigen::Vector3d OmegaOf(const DiveState& x, double t);
   Workspace ws_;
   MassSums static_sums_;  // segments fixed relative to B during the interval
   // a driven segment with the segments welded below it for the interval, in its frame S
