@@ -4,8 +4,9 @@ BUILD ?= build
 JOBS ?= 2
 SALTO := $(BUILD)/apps/salto
 
-# fuzzing (docs/robustness.md): clang + libFuzzer in their own build folder
-FUZZ_BUILD ?= build-fuzz
+# the sanitizer build (CMakePresets.json, preset asan): clang with ASan + UBSan, which holds the
+# libFuzzer targets too, so that the fuzzers and the sanitized suite share one build
+SAN_BUILD := build-asan
 FUZZ_SECONDS ?= 600
 FUZZ_SMOKE_SECONDS ?= 20
 
@@ -38,20 +39,18 @@ clean:
 	rm -rf $(BUILD)
 
 fuzz-build: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DSALTO_FUZZ=ON -DSALTO_BUILD_TESTS=OFF -DSALTO_BUILD_BENCH=OFF -DSALTO_BUILD_PYTHON=OFF \
-	  -DSALTO_BUILD_VIEWER=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target dive_file_fuzzer command_line_fuzzer
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS) --target dive_file_fuzzer command_line_fuzzer
 
 # each fuzzer for FUZZ_SECONDS (default 10 minutes): make fuzz FUZZ_SECONDS=3600
 fuzz: fuzz-build
-	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+	bash fuzz/run.sh $(SAN_BUILD) $(FUZZ_SECONDS)
 
 # the short fixed budget `make test` runs
 fuzz-smoke: fuzz-build
-	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
+	bash fuzz/run.sh $(SAN_BUILD) $(FUZZ_SMOKE_SECONDS)
 
-# the whole ctest suite built with ASan + UBSan (CMakePresets.json, preset asan, build-asan/)
+# the whole ctest suite built with ASan + UBSan, in the fuzzers' build
 test-sanitize: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)

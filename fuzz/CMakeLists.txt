@@ -1,14 +1,15 @@
-# libFuzzer targets (docs/robustness.md). Configure a separate build with clang:
-#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSALTO_FUZZ=ON
-# `make fuzz` and `make fuzz-smoke` do that and run them.
+# libFuzzer targets (docs/robustness.md), built with clang in the sanitizer build (the preset
+# asan of CMakePresets.json, build-asan/), which runs the whole test suite too.
+# `make fuzz` and `make fuzz-smoke` build and run them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SALTO_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
 endif()
 
 # everything the fuzzers run is instrumented for coverage, ASan and UBSan; UBSan aborts so that
-# libFuzzer reports it like a crash
+# libFuzzer reports it like a crash. The tests link the same instrumented library: the
+# sanitizer runtime answers its coverage hooks when libFuzzer is not linked.
 set(SALTO_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer)
 target_compile_options(salto PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
 target_compile_options(salto_app PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
 

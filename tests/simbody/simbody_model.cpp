@@ -38,6 +38,11 @@ bool operator==(const T& a, const T& b) {
 #pragma GCC diagnostic ignored "-Wignored-qualifiers"
 #pragma GCC diagnostic ignored "-Wdeprecated-declarations"
 #pragma GCC diagnostic ignored "-Wextra"
+// clang 14 with libstdc++ 12 in C++20 rejects MultibodyGraphMaker.h (its inline members index
+// vectors of classes defined further down); the builder does not use it, so its guard is set
+#if defined(__clang__)
+#define SimTK_SIMMATH_MULTIBODY_GRAPH_MAKER_H_
+#endif
 #include <Simbody.h>
 #pragma GCC diagnostic pop
 
