@@ -34,6 +34,20 @@ Eigen::Matrix<double, 1, 5> FitWeights(double c, double s) {
       .transpose();
 }
 
+// The five angles 2 pi j / 5 (rad) with their cosines and sines (exact values rounded: cos 72 deg
+// = (sqrt 5 - 1) / 4, sin 72 deg = sqrt(10 + 2 sqrt 5) / 4, cos 144 deg = -(sqrt 5 + 1) / 4,
+// sin 144 deg = sqrt(10 - 2 sqrt 5) / 4), so that no fit calls sin and cos.
+struct FitAngle {
+  double theta, c, s;
+};
+constexpr double kCos72 = 0.30901699437494745, kSin72 = 0.9510565162951535;
+constexpr double kCos144 = -0.8090169943749475, kSin144 = 0.5877852522924731;
+constexpr FitAngle kFitAngles[5] = {{0, 1, 0},
+                                    {2 * std::numbers::pi / 5, kCos72, kSin72},
+                                    {4 * std::numbers::pi / 5, kCos144, kSin144},
+                                    {6 * std::numbers::pi / 5, kCos144, -kSin144},
+                                    {8 * std::numbers::pi / 5, kCos72, -kSin72}};
+
 // TrigBasis at up to kMax angles, a structure of arrays whose loops vectorise.
 template <int kMax>
 struct TrigBasisBatch {
@@ -57,7 +71,7 @@ struct TrigBasisBatch {
 
 ReducedDynamics::ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref)
     : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
-  ForgetShapes();
+  cache_t_.fill(NAN);
 }
 
 namespace {
@@ -71,6 +85,7 @@ int FirstSlot(double t, int bits) {
 }  // namespace
 
 void ReducedDynamics::ForgetShapes() {
+  if (cache_used_ == 0) return;  // rigid intervals remember nothing
   cache_t_.fill(NAN);
   cache_used_ = 0;
 }
@@ -211,9 +226,7 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
   b.mass = c.mass;
   b.terms.setZero();
   const double q0 = ws_.q[coordinate], qdot0 = ws_.qdot[coordinate];
-  for (int j = 0; j < 5; ++j) {
-    const double theta = 2 * std::numbers::pi * j / 5;
-    const double ct = std::cos(theta), st = std::sin(theta);
+  for (const auto& [theta, ct, st] : kFitAngles) {
     ws_.q[coordinate] = theta;
     ws_.qdot[coordinate] = 1;
     UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
@@ -273,9 +286,7 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
   fit.terms.setZero();
   // five equally spaced u at unit rate, as in Swing; q_i = from_i + sigma_i u by the addition
   // theorems
-  for (int j = 0; j < 5; ++j) {
-    const double theta = 2 * std::numbers::pi * j / 5;
-    const double c = std::cos(theta), s = std::sin(theta);
+  for (const auto& [theta, c, s] : kFitAngles) {
     SwungTerms terms = SwungTerms::Zero();
     for (size_t i = 0; i < swung_.size(); ++i) {
       const auto [cos_from, sin_from, sigma] = from_sign[i];

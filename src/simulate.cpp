@@ -14,6 +14,7 @@
 #include <numbers>
 #include <optional>
 
+#include "detail/atan2.hpp"
 #include "salto/dynamics.hpp"
 #include "salto/free_rotation.hpp"
 
@@ -115,6 +116,8 @@ class Driver {
     result_.q_WB = QuaternionOf(x).normalized();
     if (result_.q_WB.w() < 0) result_.q_WB.coeffs() *= -1;
     result_.angles = angles_;
+    // tilt = asin(-R_W'B(1, 2)), increasing in it: the largest followed sine is the largest tilt
+    result_.max_tilt = std::max(result_.max_tilt, std::asin(std::min(1.0, max_sin_tilt_)));
     result_.dynamic_phase = l0_ > 0 ? x[7] : 0;
     result_.diagnostics.rhs_evaluations = system_.evaluations();
     return std::move(result_);
@@ -154,8 +157,11 @@ class Driver {
       // keep the suggestion of a full step, not of one shortened to land on t1
       dt = to_end ? std::max(dt, h_try) : h_try;
       Accept(x_old, t_old, x, t);
-      rate_ = QuaternionOf(x_old).angularDistance(QuaternionOf(x)) / (t - t_old);
+      rate_ = StepAngle(QuaternionOf(x_old), QuaternionOf(x)) / (t - t_old);
     }
+    // the angles at the end of the interval exactly, unwrapped against the followed ones
+    angles_ = Follow(angles_, QuaternionOf(x).normalized());
+    result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
   }
 
   // The shape terms at the times at which a step of rkf78 from t with size h evaluates, formed
@@ -235,11 +241,7 @@ class Driver {
       }
       if (k == n) break;
       sub.Next();
-      const BodyAngles raw = SomersaultTiltTwist(R_WpB0 * f.Lift(sub.momentum()));
-      lift.somersault = Unwrap(lift.somersault, raw.somersault);
-      lift.twist = Unwrap(lift.twist, raw.twist);
-      lift.tilt = raw.tilt;
-      result_.max_tilt = std::max(result_.max_tilt, std::abs(raw.tilt));
+      Track(R_WpB0 * f.Lift(sub.momentum()), &lift);
     }
     Eigen::Vector3d L;
     Eigen::Quaterniond q;
@@ -292,8 +294,7 @@ class Driver {
         EmitSamplesAt(ts, xs, &angles_);
       }
     }
-    angles_ = Follow(angles_, q);
-    result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
+    Track(R_WpW_ * q.toRotationMatrix(), &angles_);
   }
 
   // Advances x from t0 to t1 < t0 + (the accepted step from t0), off the trajectory.
@@ -320,6 +321,22 @@ class Driver {
     for (int i = 0; i < 3; ++i) x[i] *= sL;
     const double qn = std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]);
     for (int i = 3; i < 7; ++i) x[i] /= qn;
+  }
+
+  // Follows the somersault and twist of R_W'B from *a to within 3e-9 rad (detail::Atan2: enough
+  // to unwrap the exact angles against, which Follow evaluates at the ends of the stages and at
+  // the samples), and notes the tilt's sine for max_tilt; a->tilt is left as it was.
+  void Track(const Eigen::Matrix3d& R_WpB, BodyAngles* a) {
+    a->somersault = Unwrap(a->somersault, detail::Atan2(R_WpB(0, 2), R_WpB(2, 2)));
+    a->twist = Unwrap(a->twist, detail::Atan2(R_WpB(1, 0), R_WpB(1, 1)));
+    max_sin_tilt_ = std::max(max_sin_tilt_, std::abs(R_WpB(1, 2)));
+  }
+
+  // The angle (rad) between orientations q0 and q1, as Eigen's angularDistance, to 3e-9 rad:
+  // it only caps the next step.
+  static double StepAngle(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1) {
+    const Eigen::Quaterniond d = q0.conjugate() * q1;
+    return 2 * detail::Atan2(d.vec().norm(), std::abs(d.w()));
   }
 
   // Angles of orientation q, unwrapped relative to `previous`.
@@ -355,7 +372,10 @@ class Driver {
   Eigen::Matrix3d R_WpW_;
   double l_hat_ = 0;
   double rate_ = -1;  // rad/s: body rotation rate of the last step; < 0 until known
+  // at the last accepted step (sub-sample): somersault and twist followed to 3e-9 rad between
+  // exact evaluations (Track), the tilt of the last exact one
   BodyAngles angles_;
+  double max_sin_tilt_ = 0;  // largest |sin tilt| followed
   std::vector<double> sample_times_;
   size_t next_sample_ = 0;
   SimulationResult result_;
