@@ -151,7 +151,7 @@ void RegisterBench(CLI::App& app, std::vector<Command>* commands) {
                            IntegratorName(kReferenceIntegrator), kReferenceRtol));
   bench->add_option("FILE", args->file, "dive file (YAML), or - for standard input")->required();
   bench->add_option("--repeat", args->repeat, "timed simulations, after one untimed (default 200)")
-      ->check(WholeNumberIn(1, 1'000'000));
+      ->transform(WholeNumberIn(1, 1'000'000));
   AddIntegratorOptions(bench, &args->rtol, &args->integrator, &args->integrate_rigid);
   bench->add_flag("--json", args->json, "print one JSON object instead of the readable lines");
   commands->push_back({bench, [args] { return RunBench(*args); }});

@@ -43,8 +43,9 @@ void AddIntegratorOptions(CLI::App* command, double* rtol, std::string* integrat
 /// and infinities are rejected.
 CLI::Validator NumberIn(double lo, double hi);
 
-/// The same for a whole number in [lo, hi]: "found '2.5'; expected a whole number from 0 to
-/// 10000000".
+/// The same for a whole number in [lo, hi], written in decimal (leading zeros are decimal:
+/// 010 is ten): "found '2.5'; expected a whole number from 0 to 10000000". It rewrites the value
+/// in plain decimal, so apply it with transform(), not check().
 CLI::Validator WholeNumberIn(int lo, int hi);
 
 /// Reads `count` finite numbers separated by commas, e.g. "14.3,13.7,0.9"; spaces around a

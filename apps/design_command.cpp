@@ -310,7 +310,7 @@ void RegisterScan(CLI::App& app, std::vector<Command>* commands) {
   cmd->add_option("--csv", args->csv, "write the CSV here instead of standard output");
   cmd->add_option("--threads", args->threads,
                   "worker threads, 0 = one per core (default); the result does not depend on it")
-      ->check(WholeNumberIn(0, 1024));
+      ->transform(WholeNumberIn(0, 1024));
   cmd->add_flag("--no-progress", args->no_progress,
                 "no progress bar (it is drawn only when standard error is a terminal)");
   commands->push_back({cmd, [args] { return RunScan(*args); }});

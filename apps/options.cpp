@@ -1,6 +1,7 @@
 // Checks of option values with messages a user can act on (apps/command.hpp).
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -47,8 +48,16 @@ CLI::Validator NumberIn(double lo, double hi) {
 CLI::Validator WholeNumberIn(int lo, int hi) {
   return CLI::Validator(
       [lo, hi](std::string& input) {
+        // decimal only: CLI11 would read 010 as octal 8 and 0x10 as 16; the value passed on is
+        // rewritten in plain decimal, so that CLI11's own conversion reads it as written
+        const std::string text = Trimmed(input);
+        const char* end = text.data() + text.size();
         int n = 0;
-        if (CLI::detail::lexical_cast(input, n) && n >= lo && n <= hi) return std::string();
+        const auto [stop, error] = std::from_chars(text.data(), end, n, 10);
+        if (!text.empty() && error == std::errc() && stop == end && n >= lo && n <= hi) {
+          input = std::to_string(n);
+          return std::string();
+        }
         return fmt::format("found {}; expected a whole number from {} to {}", Shown(input), lo, hi);
       },
       fmt::format("in [{}, {}]", lo, hi));

@@ -37,7 +37,7 @@ void RegisterReport(CLI::App& app, std::vector<Command>* commands) {
       "report", "theory against simulation, term by term (phase split, master formula)");
   report->add_option("FILE", args->file, "dive file (YAML), or - for standard input")->required();
   report->add_option("--samples", args->samples, "samples for the geometric phase (default 2000)")
-      ->check(WholeNumberIn(50, 10'000'000));
+      ->transform(WholeNumberIn(50, 10'000'000));
   report->add_option("--rtol", args->rtol, "integrator tolerance (default 1e-12)")
       ->check(NumberIn(1e-15, 1e-2));
   commands->push_back({report, [args] { return RunReport(*args); }});

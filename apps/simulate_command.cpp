@@ -77,7 +77,7 @@ void RegisterSimulate(CLI::App& app, std::vector<Command>* commands) {
           ? "write the 3D view (one self-contained HTML page) to this file"
           : "write the 3D view: not available in this build (no npm; docs/viewer.md)");
   simulate->add_option("--samples", sim->samples, "number of evenly spaced samples, ends included")
-      ->check(WholeNumberIn(0, 10'000'000));
+      ->transform(WholeNumberIn(0, 10'000'000));
   AddIntegratorOptions(simulate, &sim->rtol, &sim->integrator, &sim->integrate_rigid);
   simulate->add_flag("--quiet,-q", sim->quiet, "print nothing on success");
   commands->push_back({simulate, [sim] { return RunSimulate(*sim); }});

@@ -26,6 +26,15 @@ std::filesystem::path TempDir() {
   return dir;
 }
 
+// Whole numbers are decimal as written: CLI11 alone reads a leading zero as octal (010 as 8).
+TEST(Cli, WholeNumbersWithLeadingZerosAreDecimal) {
+  const auto dir = TempDir();
+  const std::string json = (dir / "r.json").string();
+  const auto r = RunCommand(Salto("simulate -q " + kValid + " --json " + json + " --samples 010"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(json))["samples"]["t"].size(), 10u);
+}
+
 TEST(Cli, SimulatePrintsASummaryAndWritesJsonAndCsv) {
   const auto dir = TempDir();
   const std::string json = (dir / "r.json").string(), csv = (dir / "r.csv").string();
@@ -339,6 +348,7 @@ TEST(Cli, BadOptionValuesExitTwoAndWriteNothing) {
                                 sim + "--samples 1e3",
                                 sim + "--samples 2.5",
                                 sim + "--samples -1",
+                                sim + "--samples 0x10",
                                 sim + "--integrator euler",
                                 sim + "--csv " + json + " --samples 0",
                                 sim + "--json /nonexistent/dir/x.json",
@@ -376,6 +386,8 @@ TEST(Cli, BadOptionValuesGetMessagesAUserCanActOn) {
       {sim + "--rtol 1e-20", "--rtol: found '1e-20'; expected a number from 1e-15 to 0.01"},
       {sim + "--rtol nan", "--rtol: found 'nan'; expected a number from 1e-15 to 0.01"},
       {sim + "--samples 2.5", "--samples: found '2.5'; expected a whole number from 0 to 10000000"},
+      {sim + "--samples 0x10",
+       "--samples: found '0x10'; expected a whole number from 0 to 10000000"},
       {sim + "--samples 99999999999999999999",
        "--samples: found '99999999999999999999'; expected a whole number from 0 to 10000000"},
       {report + "--samples 10",
