@@ -55,17 +55,24 @@ int RunTop(const TopArgs& a) {
     std::cout << doc.dump(2) << "\n";
     return kSuccess;
   }
+  // an infinite period (and rotation per period) is shown as inf; what the separatrix leaves
+  // undefined (the solid angle of L on a saddle) as a word, not nan
+  auto shown = [](double x, const char* unit) {
+    return std::isnan(x) ? std::string("undefined") : fmt::format("{:.15g}{}", x, unit);
+  };
   std::cout << fmt::format(
       "Euler top, J = ({}, {}, {}) kg m^2, |L| = {:.10g} kg m^2/s\n"
       "  orbit            {}{}\n"
-      "  energy           {:.15g} J\n"
-      "  period           {:.15g} s\n"
-      "  solid angle      {:.15g} sr (relative to the equator)\n"
-      "  rotation         {:.15g} rad about l per period\n"
-      "  rotation number  {:.15g}\n",
+      "  energy           {}\n"
+      "  period           {}\n"
+      "  solid angle      {}\n"
+      "  rotation         {}\n"
+      "  rotation number  {}\n",
       J[0], J[1], J[2], o.l, theory::FamilyName(o.family),
       o.axis >= 0 ? fmt::format(" (encircles body axis {})", "xyz"[o.axis]) : std::string(),
-      o.energy, o.period, o.solid_angle, o.rotation, o.rotation_number);
+      shown(o.energy, " J"), shown(o.period, " s"),
+      shown(o.solid_angle, " sr (relative to the equator)"),
+      shown(o.rotation, " rad about l per period"), shown(o.rotation_number, ""));
   return kSuccess;
 }
 

@@ -126,6 +126,22 @@ TEST(Cli, TopPrintsTheClosedFormsAsJson) {
   EXPECT_NE(text.out.find("rotation number"), std::string::npos);
 }
 
+// L on the middle axis, the saddle: no period, and a solid angle that is not defined there;
+// the text says so in words, never nan, and the JSON has nulls.
+TEST(Cli, TopOnTheSaddleShowsNoNan) {
+  const auto text = RunCommand(Salto("top --inertia 1,2,3 --momentum 0,1,0"));
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(text.out.find("nan"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("solid angle      undefined\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("period           inf s"), std::string::npos) << text.out;
+  const auto json = RunCommand(Salto("top --inertia 1,2,3 --momentum 0,1,0 --json"));
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto doc = nlohmann::json::parse(json.out);
+  EXPECT_TRUE(doc["solid_angle"].is_null());
+  EXPECT_TRUE(doc["period"].is_null());
+  EXPECT_EQ(doc["family"], "separatrix");
+}
+
 TEST(Cli, TopRejectsImpossibleBodies) {
   for (const std::string args :
        {"top --inertia 1,1,3 --momentum 0,1,0", "top --inertia 1,2 --momentum 0,1,0",
