@@ -13,6 +13,7 @@
 
 #include "salto/mass_properties.hpp"
 #include "salto/theory/euler_top.hpp"
+#include "salto/theory/kick.hpp"
 
 namespace salto::design {
 namespace {
@@ -348,25 +349,10 @@ KickEstimate EstimateKick(const BodyModel& body, const Technique& technique) {
   KickEstimate k;
   k.somersault_inertia = SomersaultInertia(body, technique);
   k.e_s = 0.5 / k.somersault_inertia;
-  // An instantaneous move: Omega ~ -I^-1 A dominates, so dL/dt = (I^-1 A) x L. In the move's
-  // own progress s in [0, 1] (any profile: the kick does not depend on the timing), with the
-  // shape q0 + s (q1 - q0) and shape velocity q1 - q0 per unit s. Classical RK4.
-  Workspace ws(body);
-  const Eigen::VectorXd dq = s.q1 - s.q0;
-  auto rate = [&](double u, const Eigen::Vector3d& L) {
-    const Eigen::VectorXd q = s.q0 + u * dq;
-    const MassProperties mp = ComputeMassProperties(body, q.data(), dq.data(), &ws);
-    return Eigen::Vector3d(mp.I_Cm_B.ldlt().solve(mp.A_B).cross(L));
-  };
-  constexpr int kSteps = 400;
-  Eigen::Vector3d L = Eigen::Vector3d::UnitY();
-  const double h = 1.0 / kSteps;
-  for (int i = 0; i < kSteps; ++i) {
-    const double u = i * h;
-    const Eigen::Vector3d k1 = rate(u, L), k2 = rate(u + h / 2, L + h / 2 * k1),
-                          k3 = rate(u + h / 2, L + h / 2 * k2), k4 = rate(u + h, L + h * k3);
-    L += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  // An instantaneous move: Omega ~ -I^-1 A dominates, so L_B turns by the kick's rotation
+  // along the straight path from S0 to S1 (any profile: the kick does not depend on the timing)
+  const Eigen::Matrix3d R = theory::KickRotation(body, theory::ShapePath::Straight(s.q0, s.q1));
+  Eigen::Vector3d L = R * Eigen::Vector3d::UnitY();
   L.normalize();
   k.tilt = std::acos(std::clamp(L.y(), -1.0, 1.0));
   const Eigen::Matrix3d I_t = InertiaAt(body, s.q1);
