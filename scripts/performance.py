@@ -562,6 +562,21 @@ of the instructions (the pike's 16 limb fits, five kinematics passes each): fitt
 terms from their joint axes in closed form (Rodrigues' formula) would remove most of it. The profile is flat now: the 30 us target needs
 fewer steps (a method of higher order with few distinct stage times) rather than cheaper parts.
 
+On 2026-12-17 (callgrind, one-arm 359 k -> 338 k instructions per dive, -6 %): the somersault
+and twist are followed through the steps and the closed-form sub-samples with an inline atan2
+good to 3e-9 rad (`src/detail/atan2.hpp`), which is all that unwrapping needs, and the tilt by
+the largest sine; glibc's exact atan2 and asin now run only at the ends of the stages and at the
+samples (before: three calls per step, 6 % of the dive). The limb fits take their five angles'
+sines and cosines from a table. Measured and not kept that day: odeint's algebra with loops
+marked free of dependences, so that they vectorise (the same bits, 1 % fewer instructions: the
+stage algebra is at its floor without FMA); no step increase right after a rejection (Hairer,
+Norsett and Wanner's rule: 3 % fewer evaluations on most examples but errors up to 40 % larger,
+the same work-precision curve); Rodrigues' formula with the inline sine for the joint rotations
+(0.3 %). What is left of the 30 us target is a quarter of the instructions, spread thinly: the
+two moves' ~30 steps are 70 % of the dive (per step ~3.9 k for 9 shape evaluations, 1.6 k for
+13 right-hand sides, 1.5 k of stage algebra, 0.8 k of driver), the stage set-up 12 %, the
+closed-form stage 8 %, the near-saddle last stage (integrated: 1 - k^2 < 1e-4) 5 %.
+
 The machines differ: this one-arm dive took 47 us on 2026-12-12's machine and 79-87 us on
 2026-12-16's with the same code, and on the latter a loop of dependent integer additions (one
 cycle each) ran at 0.6 to 1.3 G iterations per second within one hour, so wall times there are
