@@ -51,10 +51,13 @@ CLI::Validator WholeNumberIn(int lo, int hi) {
         // decimal only: CLI11 would read 010 as octal 8 and 0x10 as 16; the value passed on is
         // rewritten in plain decimal, so that CLI11's own conversion reads it as written
         const std::string text = Trimmed(input);
+        // from_chars takes a minus sign but no plus sign: one leading + is skipped here
+        const bool plus = text.starts_with('+') && !text.starts_with("+-");
+        const char* begin = text.data() + (plus ? 1 : 0);
         const char* end = text.data() + text.size();
         int n = 0;
-        const auto [stop, error] = std::from_chars(text.data(), end, n, 10);
-        if (!text.empty() && error == std::errc() && stop == end && n >= lo && n <= hi) {
+        const auto [stop, error] = std::from_chars(begin, end, n, 10);
+        if (begin != end && error == std::errc() && stop == end && n >= lo && n <= hi) {
           input = std::to_string(n);
           return std::string();
         }

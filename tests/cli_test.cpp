@@ -33,6 +33,11 @@ TEST(Cli, WholeNumbersWithLeadingZerosAreDecimal) {
   const auto r = RunCommand(Salto("simulate -q " + kValid + " --json " + json + " --samples 010"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(ReadFile(json))["samples"]["t"].size(), 10u);
+  // a plus sign is a sign, as in CLI11's own reading
+  ASSERT_EQ(RunCommand(Salto("simulate -q " + kValid + " --json " + json + " --samples +7")).status,
+            0);
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(json))["samples"]["t"].size(), 7u);
+  EXPECT_EQ(RunCommand(Salto("simulate -q " + kValid + " --samples +-7")).status, 2);
 }
 
 TEST(Cli, SimulatePrintsASummaryAndWritesJsonAndCsv) {
