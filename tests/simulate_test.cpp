@@ -185,6 +185,43 @@ TEST(Simulate, OptionsAreValidated) {
   EXPECT_FALSE(o.IsValid(&why));
 }
 
+// The angles are followed between exact evaluations only to count turns (an atan2 good to 3e-9
+// rad) and the tilt through its largest sine: on every example, the whole turns agree with a run
+// whose steps turn ten times less (max_step_angle 0.05 rad), the largest tilt bounds every exact
+// tilt at the stage ends, and dense samples (exact angles) reach it to the sampling tolerance.
+TEST(Simulate, FollowedAnglesCountTheTurnsAndBoundTheTilt) {
+  int examples = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SALTO_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++examples;
+    const Dive dive = io::LoadDiveFile(entry.path().string());
+    SimulateOptions o;
+    o.samples = 2001;
+    const SimulationResult r = Simulate(dive, o);
+    o.samples = 0;
+    o.max_step_angle = 0.05;
+    const SimulationResult fine = Simulate(dive, o);
+    // the same turns: a missed one would be 2 pi off; the rest is the integrators' difference
+    EXPECT_NEAR(r.angles.somersault, fine.angles.somersault, 1e-7);
+    EXPECT_NEAR(r.angles.twist, fine.angles.twist, 1e-7);
+    for (const IntervalSummary& stage : r.intervals) {
+      EXPECT_LE(std::abs(stage.angles_start.tilt), r.max_tilt);
+      EXPECT_LE(std::abs(stage.angles_end.tilt), r.max_tilt);
+    }
+    double sampled = 0;
+    for (const BodyAngles& a : r.samples.angles) sampled = std::max(sampled, std::abs(a.tilt));
+    // 2001 samples in under 2 s against steps and sub-samples turning at most 0.5 rad
+    EXPECT_NEAR(sampled, r.max_tilt, 2e-3);
+    // the last sample is the end, evaluated exactly as the result (its state once more projected
+    // onto |q| = 1: the last bits may differ)
+    EXPECT_NEAR(r.samples.angles.back().twist, r.angles.twist, 1e-12);
+    EXPECT_NEAR(r.samples.angles.back().somersault, r.angles.somersault, 1e-12);
+  }
+  EXPECT_GE(examples, 8);
+}
+
 // The stages without moves in closed form (FreeRotation) against integrating them, on every
 // shipped example at a tight tolerance: the same dive to the integrator's accuracy, with the
 // angles followed through the same number of turns and the samples in those stages alike.
