@@ -6,7 +6,8 @@ file(GLOB SALTO_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 add_library(salto_test_support STATIC ${SALTO_TEST_SUPPORT})
 target_link_libraries(salto_test_support PUBLIC salto::salto GTest::gtest Boost::headers)
 target_include_directories(salto_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(salto_test_support PRIVATE SALTO_CLI_PATH="$<TARGET_FILE:salto_cli>")
+target_compile_definitions(salto_test_support PRIVATE SALTO_CLI_PATH="$<TARGET_FILE:salto_cli>"
+                           SALTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(salto_test source)
   get_filename_component(name ${source} NAME_WE)

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "support/run_command.hpp"
+#include "support/test_dives.hpp"
 
 namespace salto {
 namespace {
@@ -19,21 +19,11 @@ using testing::ReadFile;
 using testing::RunCommand;
 using testing::SaltoBinary;
 
-const std::string kSource = SALTO_SOURCE_DIR;
-
-std::vector<std::filesystem::path> Examples() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& f : std::filesystem::directory_iterator(kSource + "/examples"))
-    if (f.path().extension() == ".yaml") files.push_back(f.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 TEST(Determinism, EveryExampleGivesTheSameBytesThreeTimes) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("salto_determinism_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const auto examples = Examples();
+  const auto examples = testing::ShippedExamples();
   ASSERT_GE(examples.size(), 3u);
   for (const auto& example : examples) {
     std::string json[3], csv[3], out[3];
@@ -87,8 +77,7 @@ TEST(Determinism, ScanDrawsAProgressBarOnlyOnATerminal) {
   const std::string scan = SaltoBinary() +
                            " scan --body one_arm_diver --l-min 50 --l-max 110 --l-step 15"
                            " --max-twists 2 --csv /dev/null";
-  const testing::CommandResult bar =
-      RunCommand("script -qec '" + scan + " >/dev/null' /dev/null");
+  const testing::CommandResult bar = RunCommand("script -qec '" + scan + " >/dev/null' /dev/null");
   EXPECT_EQ(bar.status, 0) << bar.err;
   EXPECT_NE(bar.out.find("scan ["), std::string::npos) << bar.out;
   const testing::CommandResult none =

@@ -6,6 +6,7 @@
 
 #include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
+#include "support/test_dives.hpp"
 
 namespace salto {
 namespace {
@@ -56,15 +57,14 @@ TEST(Examples, MeasuredArmMotionTwists) {
 // Every example loads, simulates, and gives the same result after `expand`.
 TEST(Examples, AllRunAndSurviveExpansion) {
   int count = 0;
-  for (const auto& f : std::filesystem::directory_iterator(kExamples)) {
-    if (f.path().extension() != ".yaml") continue;
+  for (const auto& f : testing::ShippedExamples()) {
     ++count;
-    const Dive dive = io::LoadDiveFile(f.path().string());
+    const Dive dive = io::LoadDiveFile(f.string());
     const SimulationResult a = Simulate(dive);
     const Dive again = io::ParseDive(io::CanonicalDiveYaml(dive), "expanded");
     const SimulationResult b = Simulate(again);
-    EXPECT_LT(a.q_WB.angularDistance(b.q_WB), 1e-13) << f.path();
-    EXPECT_LT(a.diagnostics.momentum_drift, 1e-8) << f.path();
+    EXPECT_LT(a.q_WB.angularDistance(b.q_WB), 1e-13) << f;
+    EXPECT_LT(a.diagnostics.momentum_drift, 1e-8) << f;
   }
   EXPECT_GE(count, 5);
 }

@@ -93,20 +93,18 @@ std::vector<RigidCase> RigidCases() {
 
 TEST(PhaseSplit, SumsToTheSimulatedSomersaultOnEveryExample) {
   int count = 0;
-  for (const auto& f : std::filesystem::directory_iterator(kExamples)) {
-    if (f.path().extension() != ".yaml") continue;
+  for (const auto& f : testing::ShippedExamples()) {
     ++count;
-    const Dive dive = io::LoadDiveFile(f.path().string());
+    const Dive dive = io::LoadDiveFile(f.string());
     const SimulationResult r = SimulateSampled(dive, 2000);  // default rtol 1e-10
     const PhaseSplit s = SplitPhases(dive, r);
     // check 1: the total and every interval close to the simulated somersault angle
-    EXPECT_NEAR(s.dynamic_phase + s.geometric_phase, s.somersault_change, kSplitTolerance)
-        << f.path();
+    EXPECT_NEAR(s.dynamic_phase + s.geometric_phase, s.somersault_change, kSplitTolerance) << f;
     for (const IntervalPhase& p : s.intervals)
-      EXPECT_LT(std::abs(p.residual), kSplitTolerance) << f.path() << " at " << p.start;
-    EXPECT_NEAR(s.somersault_change, r.angles.somersault, 1e-15) << f.path();
+      EXPECT_LT(std::abs(p.residual), kSplitTolerance) << f << " at " << p.start;
+    EXPECT_NEAR(s.somersault_change, r.angles.somersault, 1e-15) << f;
     // and the quadrature says its own error is far below the bar
-    EXPECT_LT(s.geometric_phase_error, 0.1 * kSplitTolerance) << f.path();
+    EXPECT_LT(s.geometric_phase_error, 0.1 * kSplitTolerance) << f;
     // the split without the dive gives the same phases
     const PhaseSplit bare = SplitPhases(r);
     EXPECT_EQ(bare.geometric_phase, s.geometric_phase);
@@ -119,15 +117,14 @@ TEST(PhaseSplit, SumsToTheSimulatedSomersaultOnEveryExample) {
 // quadrature of the sampled L_B (the simulator's state, not the angles of q) over the whole
 // flight, at 8001 samples.
 TEST(PhaseSplit, GeometricPhaseAgreesWithGeodesicPolygonOnEveryExample) {
-  for (const auto& f : std::filesystem::directory_iterator(kExamples)) {
-    if (f.path().extension() != ".yaml") continue;
-    const Dive dive = io::LoadDiveFile(f.path().string());
+  for (const auto& f : testing::ShippedExamples()) {
+    const Dive dive = io::LoadDiveFile(f.string());
     const SimulationResult r = SimulateSampled(dive, 8001, 1e-12);
     const PhaseSplit s = SplitPhases(dive, r);
     // over the whole flight: at the interval boundaries L_B is only C1 (C2 at measured-table
     // knots), which the extrapolation survives at these spacings (it agrees to ~1e-11)
     EXPECT_NEAR(ExtrapolatedGeodesicPhase(r.samples.L_B), s.geometric_phase, kGeodesicTolerance)
-        << f.path();
+        << f;
   }
 }
 

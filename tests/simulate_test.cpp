@@ -191,12 +191,10 @@ TEST(Simulate, OptionsAreValidated) {
 // tilt at the stage ends, and dense samples (exact angles) reach it to the sampling tolerance.
 TEST(Simulate, FollowedAnglesCountTheTurnsAndBoundTheTilt) {
   int examples = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(SALTO_SOURCE_DIR) + "/examples")) {
-    if (entry.path().extension() != ".yaml") continue;
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& path : testing::ShippedExamples()) {
+    SCOPED_TRACE(path.filename().string());
     ++examples;
-    const Dive dive = io::LoadDiveFile(entry.path().string());
+    const Dive dive = io::LoadDiveFile(path.string());
     SimulateOptions o;
     o.samples = 2001;
     const SimulationResult r = Simulate(dive, o);
@@ -227,12 +225,10 @@ TEST(Simulate, FollowedAnglesCountTheTurnsAndBoundTheTilt) {
 // angles followed through the same number of turns and the samples in those stages alike.
 TEST(Simulate, ClosedFormRigidStagesAgreeWithIntegratingThem) {
   int examples = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(SALTO_SOURCE_DIR) + "/examples")) {
-    if (entry.path().extension() != ".yaml") continue;
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& path : testing::ShippedExamples()) {
+    SCOPED_TRACE(path.filename().string());
     ++examples;
-    const Dive dive = io::LoadDiveFile(entry.path().string());
+    const Dive dive = io::LoadDiveFile(path.string());
     SimulateOptions o;
     o.rtol = 1e-13;
     o.samples = 97;

@@ -6,6 +6,7 @@
 #include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
 #include "simbody/simbody_model.hpp"
+#include "support/test_dives.hpp"
 
 namespace salto {
 namespace {
@@ -31,12 +32,7 @@ bool Prescribable(const Dive& dive) {
 
 TEST(ExamplesSimbodyTest, EveryPrescribableExampleAgreesWithSimbody) {
   int checked = 0;
-  std::vector<std::filesystem::path> files;
-  for (const auto& f :
-       std::filesystem::directory_iterator(std::string(SALTO_SOURCE_DIR) + "/examples"))
-    if (f.path().extension() == ".yaml") files.push_back(f.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
+  for (const auto& f : testing::ShippedExamples()) {
     const Dive dive = io::LoadDiveFile(f.string());
     if (!Prescribable(dive)) continue;
     SimulateOptions o;

@@ -1,6 +1,7 @@
 #include "support/test_dives.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 namespace salto::testing {
 namespace {
@@ -74,6 +75,14 @@ Dive RigidBodyDive(const Eigen::Vector3d& J, const Eigen::Vector3d& L0_B, double
   BodyModel body = BodyModel::Build({s});
   Motion motion = Motion::Rigid(body);
   return Dive{"rigid", std::move(body), std::move(motion), L0_B, T};
+}
+
+std::vector<std::filesystem::path> ShippedExamples() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& f : std::filesystem::directory_iterator(SALTO_SOURCE_DIR "/examples"))
+    if (f.path().extension() == ".yaml") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace salto::testing

@@ -1,7 +1,9 @@
 // Dives for tests: random trees with random motions (seeded), a single rigid segment.
 #pragma once
 
+#include <filesystem>
 #include <random>
+#include <vector>
 
 #include "salto/dive.hpp"
 
@@ -24,5 +26,8 @@ Dive RandomDive(std::mt19937_64& rng, const RandomDiveOptions& options = {});
 
 /// One rigid segment with principal moments J (kg m^2) along x, y, z, momentum L0_B, flight T.
 Dive RigidBodyDive(const Eigen::Vector3d& J, const Eigen::Vector3d& L0_B, double T);
+
+/// The shipped dive files, examples/*.yaml, sorted by path.
+std::vector<std::filesystem::path> ShippedExamples();
 
 }  // namespace salto::testing
