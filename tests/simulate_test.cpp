@@ -190,10 +190,9 @@ TEST(Simulate, OptionsAreValidated) {
 // whose steps turn ten times less (max_step_angle 0.05 rad), the largest tilt bounds every exact
 // tilt at the stage ends, and dense samples (exact angles) reach it to the sampling tolerance.
 TEST(Simulate, FollowedAnglesCountTheTurnsAndBoundTheTilt) {
-  int examples = 0;
-  for (const auto& path : testing::ShippedExamples()) {
+  const auto examples = testing::ShippedExamples();
+  for (const auto& path : examples) {
     SCOPED_TRACE(path.filename().string());
-    ++examples;
     const Dive dive = io::LoadDiveFile(path.string());
     SimulateOptions o;
     o.samples = 2001;
@@ -217,17 +216,16 @@ TEST(Simulate, FollowedAnglesCountTheTurnsAndBoundTheTilt) {
     EXPECT_NEAR(r.samples.angles.back().twist, r.angles.twist, 1e-12);
     EXPECT_NEAR(r.samples.angles.back().somersault, r.angles.somersault, 1e-12);
   }
-  EXPECT_GE(examples, 8);
+  EXPECT_GE(examples.size(), 8u);
 }
 
 // The stages without moves in closed form (FreeRotation) against integrating them, on every
 // shipped example at a tight tolerance: the same dive to the integrator's accuracy, with the
 // angles followed through the same number of turns and the samples in those stages alike.
 TEST(Simulate, ClosedFormRigidStagesAgreeWithIntegratingThem) {
-  int examples = 0;
-  for (const auto& path : testing::ShippedExamples()) {
+  const auto examples = testing::ShippedExamples();
+  for (const auto& path : examples) {
     SCOPED_TRACE(path.filename().string());
-    ++examples;
     const Dive dive = io::LoadDiveFile(path.string());
     SimulateOptions o;
     o.rtol = 1e-13;
@@ -263,7 +261,7 @@ TEST(Simulate, ClosedFormRigidStagesAgreeWithIntegratingThem) {
       EXPECT_NEAR(exact.samples.angles[k].twist, integrated.samples.angles[k].twist, 1e-9) << k;
     }
   }
-  EXPECT_GE(examples, 10);
+  EXPECT_GE(examples.size(), 10u);
 }
 
 // A rigid body twisting a hundred times in closed form: the turns are all counted (the
