@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "detail/atan2.hpp"
+#include "detail/rkf78.hpp"
 #include "salto/dynamics.hpp"
 #include "salto/free_rotation.hpp"
 
@@ -37,12 +38,13 @@ constexpr IntegratorInfo kIntegrators[] = {
     {Integrator::kBulirschStoer, "bulirsch_stoer", "Bulirsch-Stoer extrapolation"},
 };
 
+// salto's own Fehlberg 7(8) stepper (detail/rkf78.hpp); the other methods are odeint's.
+using Rkf78 = detail::Rkf78<std::tuple_size_v<DiveState>>;
+
 // Whether controlled stepper C steps with rkf78.
 template <class C>
 constexpr bool IsRkf78() {
-  if constexpr (requires { typename C::stepper_type; })
-    return std::is_same_v<typename C::stepper_type, odeint::runge_kutta_fehlberg78<DiveState>>;
-  return false;
+  return std::is_same_v<C, Rkf78>;
 }
 
 // The driver of one simulation: steps interval by interval, observes accepted steps, and takes
@@ -146,7 +148,7 @@ class Driver {
       const double t_old = t;
       double h_try = h;
       PrepareStep(t, h_try);
-      if (controlled_.try_step(std::ref(system_), x, t, h_try) == odeint::fail) {
+      if (!TryStep(x, t, h_try)) {
         ++result_.diagnostics.rejected_steps;
         dt = h_try;
         if (!(dt > 1e-14 * std::max(1.0, t1)))
@@ -164,14 +166,23 @@ class Driver {
     result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
   }
 
+  // One controlled step from (x, t) of size h: true and x, t advanced when accepted; h becomes
+  // the size suggested for the next step, or for the retry.
+  bool TryStep(DiveState& x, double& t, double& h) {
+    if constexpr (IsRkf78<Controlled>())
+      return controlled_.TryStep(system_, x, t, h) == detail::StepResult::kAccepted;
+    else
+      return controlled_.try_step(std::ref(system_), x, t, h) == odeint::success;
+  }
+
   // The shape terms at the times at which a step of rkf78 from t with size h evaluates, formed
   // as odeint forms them (t + c_k h), computed together ahead of the stages: they depend on
   // time alone (ReducedDynamics::PrepareShapes). Other methods evaluate as they go.
   void PrepareStep(double t, double h) {
     if constexpr (IsRkf78<Controlled>()) {
-      static_assert(sizeof(rkf78_nodes_) == kRkf78Stages * sizeof(double));
-      std::array<double, kRkf78Stages> times;
-      for (int k = 0; k < kRkf78Stages; ++k) times[k] = t + rkf78_nodes_[k] * h;
+      constexpr auto& c = Rkf78::Tableau::c;
+      std::array<double, c.size()> times;
+      for (size_t k = 0; k < c.size(); ++k) times[k] = t + c[k] * h;
       system_.PrepareShapes(times);
     }
   }
@@ -182,7 +193,9 @@ class Driver {
   // evaluations instead of the several tiny steps of a fixed guess.
   double StartingStep(const DiveState& x, double t0, double t1) {
     double order = 7;
-    if constexpr (requires { Controlled::stepper_type::error_order_value; })
+    if constexpr (IsRkf78<Controlled>())
+      order = Rkf78::Tableau::kErrorOrder;
+    else if constexpr (requires { Controlled::stepper_type::error_order_value; })
       order = Controlled::stepper_type::error_order_value;
     const double tol = options_.rtol;
     auto norm = [&](const DiveState& v) {
@@ -299,9 +312,11 @@ class Driver {
 
   // Advances x from t0 to t1 < t0 + (the accepted step from t0), off the trajectory.
   void StepOff(DiveState& x, double t0, double t1) {
-    if constexpr (requires { controlled_.stepper(); }) {
-      // a shorter step than an accepted one of the same method: one step is accurate enough
+    // a shorter step than an accepted one of the same method: one step is accurate enough
+    if constexpr (IsRkf78<Controlled>()) {
       PrepareStep(t0, t1 - t0);
+      controlled_.DoStep(system_, x, t0, t1 - t0);
+    } else if constexpr (requires { controlled_.stepper(); }) {
       controlled_.stepper().do_step(std::ref(system_), x, t0, t1 - t0);
     } else {
       // extrapolation methods have no single step: a copy of the controller goes there
@@ -360,9 +375,6 @@ class Driver {
     ++next_sample_;
   }
 
-  // odeint's rkf78 nodes c_k themselves, so that t + c_k h are the doubles its stages use
-  static constexpr int kRkf78Stages = 13;
-  const odeint::rk78_coefficients_c<double> rkf78_nodes_;
   const Dive& dive_;
   const SimulateOptions& options_;
   ReducedDynamics& system_;
@@ -435,7 +447,7 @@ SimulationResult Simulate(const Dive& dive, const SimulateOptions& options) {
     case Integrator::kRungeKuttaFehlberg78:
       break;
   }
-  return run(odeint::make_controlled(tol, tol, odeint::runge_kutta_fehlberg78<DiveState>()));
+  return run(Rkf78(tol, tol));
 }
 
 }  // namespace salto
