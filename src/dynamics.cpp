@@ -114,7 +114,10 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
   // it or an ancestor is driven
   const int n = model_.num_segments();
-  std::vector<bool> driven(n, false), moves(n, false);
+  std::vector<char>& driven = scratch_.driven;
+  std::vector<char>& moves = scratch_.moves;
+  driven.assign(n, false);
+  moves.assign(n, false);
   for (int i = 0; i < n; ++i) {
     const Segment& s = model_.segment(i);
     for (size_t k = 0; k < s.axes.size() && !driven[i]; ++k)
@@ -150,8 +153,10 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   // A moving segment that is not driven is welded to its parent for the interval: each driven
   // segment carries the welded subtree below it as one composite rigid body (the pike's legs
   // and arms are four bodies, not twelve segments), summed once here in its own frame.
-  std::vector<int> carrier(n, -1);
-  std::vector<bool> posed(n, false);  // its pose is needed: driven, or a driven one hangs below
+  std::vector<int>& carrier = scratch_.carrier;
+  std::vector<char>& posed = scratch_.posed;  // its pose is needed: driven, or one hangs below
+  carrier.assign(n, -1);
+  posed.assign(n, false);
   for (int i = 0; i < n; ++i)
     if (moves[i]) carrier[i] = driven[i] ? i : carrier[model_.segment(i).parent];
   for (int i = n - 1; i >= 0; --i) {
@@ -161,7 +166,8 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
     if (posed[i] && p >= 0 && moves[p]) posed[p] = true;
   }
   // a posed segment needs its kinematics each evaluation unless it is swung (below)
-  std::vector<bool> carries_posed(n, false);
+  std::vector<char>& carries_posed = scratch_.carries_posed;
+  carries_posed.assign(n, false);
   for (int i = 0; i < n; ++i)
     if (posed[i] && model_.segment(i).parent >= 0) carries_posed[model_.segment(i).parent] = true;
   composites_.clear();
@@ -265,7 +271,8 @@ void ReducedDynamics::AddSwungTerms(const SwungTerms& v, MassSums* sums) const {
 std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
   if (swung_moves_.empty()) return std::nullopt;
   // each swung coordinate's move, and its sign against the first
-  std::vector<std::array<double, 3>> from_sign;  // cos, sin of q at the move's start; sigma
+  std::vector<std::array<double, 3>>& from_sign = scratch_.from_sign;
+  from_sign.clear();
   const MovePiece* first = swung_moves_.front();
   for (const MovePiece* piece : swung_moves_) {
     // spans written in degrees differ in the last bits once converted: an angle off by a few

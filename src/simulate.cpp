@@ -78,10 +78,11 @@ class Driver {
     angles_ = SomersaultTiltTwist(R_WpW_, QuaternionOf(x));
     EmitSamplesAt(0.0, x);
 
-    std::vector<double> stops = dive_.motion.Breakpoints(0, T);
-    stops.push_back(T);
+    // the breakpoints, then T (indexed, not appended: a dive allocates little)
+    const std::vector<double> stops = dive_.motion.Breakpoints(0, T);
     double t = 0, dt = -1;  // the first integrated interval estimates it
-    for (double b : stops) {
+    for (size_t s = 0; s <= stops.size(); ++s) {
+      const double b = s < stops.size() ? stops[s] : T;
       IntervalSummary interval;
       interval.start = t;
       interval.end = b;
@@ -91,10 +92,10 @@ class Driver {
       interval.angles_start = angles_;
       const double phase_start = x[7];
       // step exactly onto the knots of measured tables inside the interval
-      std::vector<double> pieces = dive_.motion.Knots(t, b);
-      pieces.push_back(b);
+      const std::vector<double> knots = dive_.motion.Knots(t, b);
       double a = t;
-      for (double p : pieces) {
+      for (size_t k = 0; k <= knots.size(); ++k) {
+        const double p = k < knots.size() ? knots[k] : b;
         system_.SetInterval(a, p);
         rate_ = -1;
         std::optional<FreeRotation> exact;

@@ -162,6 +162,14 @@ class ReducedDynamics {
   // The fit of CommonAngle when this interval allows it (after swung_ and moves_ are made).
   std::optional<CommonAngle> FitCommonAngle();
 
+  // SetInterval's per-segment flags and FitCommonAngle's per-limb starts, kept so that setting
+  // an interval allocates nothing once the first has sized them
+  struct IntervalScratch {
+    std::vector<char> driven, moves, posed, carries_posed;
+    std::vector<int> carrier;
+    std::vector<std::array<double, 3>> from_sign;  // cos, sin of q at a move's start; its sign
+  };
+  IntervalScratch scratch_;
   std::vector<int> posed_;  // moving segments whose pose each evaluation needs, parents-first
   std::vector<Composite> composites_;
   std::vector<SwungBody> swung_;
