@@ -22,6 +22,17 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# The shape terms of a move are evaluated for many stage times at once in loops the compiler
+# vectorises: with this processor's vector width (AVX2 where there is one) a dive takes about a
+# sixth less time (docs/performance.md). Everything of the project is compiled alike, so that
+# Eigen's alignment agrees across the library, the fronts and the tests. Products are never fused
+# into multiply-adds, so that results do not depend on whether the processor has FMA.
+option(SALTO_NATIVE "Compile for this machine's processor (-march=native); OFF for any x86-64" ON)
+if(SALTO_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-ffp-contract=off)
+
 # the library: core (no I/O) plus the io/ layer the fronts share
 # every .cpp under src/ belongs to the library: the folder tree is the architecture
 file(GLOB_RECURSE SALTO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
