@@ -111,6 +111,7 @@ ReducedDynamics::ShapeTerms* ReducedDynamics::Claim(double t) {
 void ReducedDynamics::SetInterval(double t0, double t1) {
   t1_ = t1;
   ForgetShapes();
+  banks_[0].n = banks_[1].n = 0;  // no stage of another interval is reused
   // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
   // it or an ancestor is driven
   const int n = model_.num_segments();
@@ -482,6 +483,60 @@ void ReducedDynamics::PrepareShapes(std::span<const double> times) {
   BatchShapes(todo, m, entries);
 }
 
+void ReducedDynamics::PrepareStages(double t, double h, std::span<const double> c) {
+  assert(c.size() <= static_cast<size_t>(kMaxStages));
+  if (rigid_) return;  // StageDerivative takes J_rigid_
+  const int n = static_cast<int>(c.size());
+  if (c.data() != nodes_) {
+    nodes_ = c.data();
+    for (int k = 0; k < n; ++k) {
+      first_equal_[k] = k;
+      for (int j = 0; j < k && first_equal_[k] == k; ++j)
+        if (c[j] == c[k]) first_equal_[k] = j;
+    }
+  }
+  const StageBank& before = banks_[bank_];
+  bank_ ^= 1;
+  StageBank& bank = banks_[bank_];
+  bank.n = n;
+  double todo[kShapeBatch];
+  ShapeTerms* out[kShapeBatch];
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const double tk = t + c[k] * h;
+    bank.t[k] = tk;
+    if (first_equal_[k] != k) {
+      bank.of[k] = bank.of[first_equal_[k]];
+      continue;
+    }
+    bank.of[k] = &bank.terms[k];
+    if (c[k] == 0) {  // the step's start: the end or the start of the step before?
+      int j = 0;
+      while (j < before.n && before.t[j] != tk) ++j;
+      if (j < before.n) {
+        bank.terms[k] = *before.of[j];
+        continue;
+      }
+    }
+    if (!common_ && swung_moves_.empty()) {
+      bank.terms[k] = ShapeAt(tk);
+      continue;
+    }
+    todo[m] = tk;
+    out[m++] = &bank.terms[k];
+    ++shape_evaluations_;
+  }
+  if (m > 0) BatchShapes(todo, m, out);
+}
+
+void ReducedDynamics::StageDerivative(int k, const DiveState& x, DiveState& dxdt) {
+  ++evaluations_;
+  const Eigen::Vector3d l(x[0], x[1], x[2]);
+  if (rigid_) return Derivative(x, J_rigid_ * l, dxdt);
+  const ShapeTerms& shape = *banks_[bank_].of[k];
+  Derivative(x, shape.J_B * l - shape.b_B, dxdt);
+}
+
 inline Eigen::Vector3d ReducedDynamics::OmegaOf(const DiveState& x, double t) {
   // the shape terms before the state is loaded, so that no register need survive the lookup
   const ShapeTerms* shape = rigid_ ? nullptr : &ShapeAt(t);
@@ -493,7 +548,11 @@ Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) { return Om
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {
   ++evaluations_;
-  const Eigen::Vector3d W = OmegaOf(x, t);
+  Derivative(x, OmegaOf(x, t), dxdt);
+}
+
+inline void ReducedDynamics::Derivative(const DiveState& x, const Eigen::Vector3d& W,
+                                        DiveState& dxdt) {
   const Eigen::Vector3d L(x[0], x[1], x[2]);
   const Eigen::Vector3d Ldot = L.cross(W);
   dxdt[0] = Ldot.x();

@@ -171,21 +171,16 @@ class Driver {
   // the size suggested for the next step, or for the retry.
   bool TryStep(DiveState& x, double& t, double& h) {
     if constexpr (IsRkf78<Controlled>())
-      return controlled_.TryStep(system_, x, t, h) == detail::StepResult::kAccepted;
+      return controlled_.TryStep(staged_, x, t, h) == detail::StepResult::kAccepted;
     else
       return controlled_.try_step(std::ref(system_), x, t, h) == odeint::success;
   }
 
-  // The shape terms at the times at which a step of rkf78 from t with size h evaluates, formed
-  // as odeint forms them (t + c_k h), computed together ahead of the stages: they depend on
-  // time alone (ReducedDynamics::PrepareShapes). Other methods evaluate as they go.
+  // The shape terms at the stage times of a step of rkf78 from t with size h, computed together
+  // ahead of the stages, which then read them without a lookup: they depend on time alone
+  // (ReducedDynamics::PrepareStages). odeint's methods evaluate as they go.
   void PrepareStep(double t, double h) {
-    if constexpr (IsRkf78<Controlled>()) {
-      constexpr auto& c = Rkf78::Tableau::c;
-      std::array<double, c.size()> times;
-      for (size_t k = 0; k < c.size(); ++k) times[k] = t + c[k] * h;
-      system_.PrepareShapes(times);
-    }
+    if constexpr (IsRkf78<Controlled>()) system_.PrepareStages(t, h, Rkf78::Tableau::c);
   }
 
   // A first step size from the sizes of x, x' and x'' in the error norm (Hairer, Norsett &
@@ -316,7 +311,7 @@ class Driver {
     // a shorter step than an accepted one of the same method: one step is accurate enough
     if constexpr (IsRkf78<Controlled>()) {
       PrepareStep(t0, t1 - t0);
-      controlled_.DoStep(system_, x, t0, t1 - t0);
+      controlled_.DoStep(staged_, x, t0, t1 - t0);
     } else if constexpr (requires { controlled_.stepper(); }) {
       controlled_.stepper().do_step(std::ref(system_), x, t0, t1 - t0);
     } else {
@@ -379,6 +374,11 @@ class Driver {
   const Dive& dive_;
   const SimulateOptions& options_;
   ReducedDynamics& system_;
+  // rkf78's view of the system: the stages of the step PrepareStep prepared
+  struct Staged {
+    ReducedDynamics& system;
+    void Stage(int k, const DiveState& x, DiveState& dxdt) { system.StageDerivative(k, x, dxdt); }
+  } staged_{system_};
   Controlled controlled_;
   double l0_;
   Eigen::Vector3d l_W0_;

@@ -398,6 +398,70 @@ TEST(MassProperties, OneRungeKuttaStepSumsTheSegmentsAtItsDistinctTimes) {
   EXPECT_EQ(rhs.shape_evaluations(), 19);
 }
 
+// PrepareStages keeps a step's stage terms for StageDerivative: the derivatives are
+// operator()'s at the stage times bit for bit, on every path (common angle, limbs, general,
+// rigid); stages with equal nodes, and a step starting where the one before ended or started,
+// compute nothing again; a new interval reuses nothing of the last.
+TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
+  std::mt19937_64 rng(82);
+  testing::RandomDiveOptions o;
+  o.segments = 6;
+  std::vector<Dive> dives = {io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) +
+                                              "/examples/one_arm_1.5_somersaults_2_twists.yaml")};
+  for (int i = 0; i < 4; ++i) dives.push_back(testing::RandomDive(rng, o));
+  // rkf78's nodes: 13 stages on 10 distinct times
+  constexpr std::array<double, 13> c = {0,       2.0 / 27, 1.0 / 9, 1.0 / 6, 5.0 / 12,
+                                        1.0 / 2, 5.0 / 6,  1.0 / 6, 2.0 / 3, 1.0 / 3,
+                                        1,       0,        1};
+  const DiveState x{3, -20, 7, 0.5, 0.5, -0.5, 0.5, 0};
+  int paths[4] = {0, 0, 0, 0};
+  for (const Dive& dive : dives) {
+    ReducedDynamics staged(dive.body, dive.motion, 2.0), plain(dive.body, dive.motion, 2.0);
+    std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
+    b.insert(b.begin(), 0.0);
+    b.push_back(dive.duration);
+    for (size_t i = 0; i + 1 < b.size(); ++i) {
+      staged.SetInterval(b[i], b[i + 1]);
+      plain.SetInterval(b[i], b[i + 1]);
+      const int path = staged.interval_is_rigid() ? 3
+                       : staged.common_angle()    ? 0
+                       : staged.limbs_only()      ? 1
+                                                  : 2;
+      ++paths[path];
+      const double h = (b[i + 1] - b[i]) / 3;
+      // a step (10 new times), a retry from the same start with half the size, the next step
+      // from the retry's end (9 new times each: the start is known)
+      int n = 0;
+      for (const auto& [t, size] :
+           {std::pair{b[i], h}, std::pair{b[i], h / 2}, std::pair{b[i] + h / 2, h}}) {
+        const long before = staged.shape_evaluations();
+        staged.PrepareStages(t, size, c);
+        const long made = staged.shape_evaluations() - before;
+        if (path == 0 || path == 1) {
+          EXPECT_EQ(made, n++ == 0 ? 10 : 9);
+        }
+        for (size_t k = 0; k < c.size(); ++k) {
+          DiveState got, want;
+          staged.StageDerivative(static_cast<int>(k), x, got);
+          plain(x, want, t + c[k] * size);
+          EXPECT_EQ(got, want) << "path " << path << " stage " << k;
+        }
+      }
+      // setting an interval forgets the stages: the same start is computed again
+      staged.SetInterval(b[i], b[i + 1]);
+      const long before = staged.shape_evaluations();
+      staged.PrepareStages(b[i], h / 4, c);
+      if (path == 0 || path == 1) {
+        EXPECT_EQ(staged.shape_evaluations() - before, 10);
+      }
+    }
+  }
+  EXPECT_GE(paths[0], 2);
+  EXPECT_GT(paths[1], 0);
+  EXPECT_GT(paths[2], 0);
+  EXPECT_GT(paths[3], 0);
+}
+
 // The velocities of the one-pass kinematics are the time derivatives of its poses: checked
 // against differences of positions along the motion for a deep chain.
 TEST(MassProperties, SegmentVelocitiesAreDerivativesOfPositions) {

@@ -39,7 +39,9 @@ using DiveState = std::array<double, 8>;
 /// remembered (a small table indexed by a hash of the time): the same time gives the same bits
 /// without summing the segments again. Since they depend on time alone, an integrator can also
 /// have them computed ahead for all of a step's stage times at once (PrepareShapes), which lets
-/// the evaluations overlap instead of each waiting on its own chain of dependent operations.
+/// the evaluations overlap instead of each waiting on its own chain of dependent operations; or
+/// have a step's stages prepared (PrepareStages) and read them by stage (StageDerivative), with
+/// no lookup at all (salto's rkf78).
 class ReducedDynamics {
  public:
   ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref);
@@ -56,6 +58,16 @@ class ReducedDynamics {
   /// evaluations that will ask for them: the values are those an evaluation at each time would
   /// compute, bit for bit. Times already remembered cost a lookup.
   void PrepareShapes(std::span<const double> times);
+
+  /// Computes the shape terms at the stage times t + c[k] h, k < c.size() <= kMaxStages, of one
+  /// Runge-Kutta step (t, h in s) together and keeps them for StageDerivative, without the
+  /// lookups of the remembered times: stages with equal nodes share one computation, and the
+  /// step's start reuses the terms of the step prepared before when it ended or started there
+  /// (the next step, or a retry). The values are those operator() computes, bit for bit.
+  void PrepareStages(double t, double h, std::span<const double> c);
+  static constexpr int kMaxStages = 16;
+  /// operator() at stage k of the step last prepared by PrepareStages.
+  void StageDerivative(int k, const DiveState& x, DiveState& dxdt);
 
   /// Omega_B at time t for state x (no evaluation counted).
   Eigen::Vector3d Omega(const DiveState& x, double t);
@@ -121,6 +133,20 @@ class ReducedDynamics {
   Eigen::Matrix3d I_rigid_, J_rigid_;  // I (kg m^2) and l_ref I^-1 of a rigid interval
   // Omega_B (rad/s) at state x and time t: Omega's and the right-hand side's one formula
   Eigen::Vector3d OmegaOf(const DiveState& x, double t);
+  // the right-hand side given Omega_B: operator()'s and StageDerivative's one formula
+  static void Derivative(const DiveState& x, const Eigen::Vector3d& W, DiveState& dxdt);
+  // PrepareStages' terms: two banks, this step's and the one before (whose start or end may be
+  // this step's start), each with the stage times and a pointer per stage into its terms
+  struct StageBank {
+    std::array<double, kMaxStages> t;
+    std::array<ShapeTerms, kMaxStages> terms;
+    std::array<const ShapeTerms*, kMaxStages> of;
+    int n = 0;
+  };
+  std::array<StageBank, 2> banks_;
+  int bank_ = 0;
+  const double* nodes_ = nullptr;              // the c last prepared for, and for each stage
+  std::array<int, kMaxStages> first_equal_{};  // the first stage with the same node
   Workspace ws_;
   MassSums static_sums_;  // segments fixed relative to B during the interval
   // a driven segment with the segments welded below it for the interval, in its frame S

@@ -72,7 +72,8 @@ class Rkf78 {
 
   Rkf78(double atol, double rtol) : atol_(atol), rtol_(rtol) {}
 
-  /// Tries a step of size dt from (x, t) of the system sys(x, dxdt, t): when accepted, advances
+  /// Tries a step of size dt from (x, t) of the system sys(x, dxdt, t), or sys.Stage(k, x, dxdt)
+  /// for stage k at t + c[k] dt where the system has one: when accepted, advances
   /// x and t and sets dt to the size suggested for the next step; when rejected, leaves x and t
   /// and sets dt to the size to retry with.
   template <class System>
@@ -129,7 +130,10 @@ class Rkf78 {
       (AddStage<k, j>(k_[j][i], &sum), ...);
       y[i] = x[i] + h * sum;
     }
-    sys(y, k_[k], t + Tableau::c[k] * h);
+    if constexpr (requires { sys.Stage(k, y, k_[k]); })
+      sys.Stage(k, y, k_[k]);  // a system with the stage times' terms prepared
+    else
+      sys(y, k_[k], t + Tableau::c[k] * h);
   }
   template <std::size_t k, std::size_t j>
   static void AddStage(double v, double* sum) {
