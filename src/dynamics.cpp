@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -144,7 +145,7 @@ void ReducedDynamics::SetInterval(double t0, double t1) {
   const MassProperties mp0 = SumMassProperties(model_, ws_);
   if (rigid_) {
     I_rigid_ = mp0.I_Cm_B;
-    J_rigid_ = l_ref_ * mp0.I_Cm_B.inverse();
+    J_rigid_ = (0.5 * l_ref_) * mp0.I_Cm_B.inverse();
     return;
   }
   static_sums_ = MassSums();
@@ -360,8 +361,8 @@ const ReducedDynamics::ShapeTerms& ReducedDynamics::NewShapeAt(double t) {
   if (!swung_.empty()) AddSwungTerms(terms, &sums);
   const MassProperties mp = sums.Finish();
   const Eigen::Matrix3d I_inv = mp.I_Cm_B.inverse();
-  entry.J_B = l_ref_ * I_inv;
-  entry.b_B = I_inv * mp.A_B;
+  entry.J_B = (0.5 * l_ref_) * I_inv;
+  entry.b_B = 0.5 * (I_inv * mp.A_B);
   return entry;
 }
 
@@ -383,19 +384,19 @@ void ReducedDynamics::CommonShapes(const double* t, int n, ShapeTerms* const* ou
 
 void ReducedDynamics::StoreShapes(const double (*I)[kShapeBatch], const double (*A)[kShapeBatch],
                                   int n, ShapeTerms* const* out) const {
-  // the symmetric inverse by cofactors (as Eigen's 3x3 inverse), times l_ref into J, and
-  // b = I^-1 A
+  // the symmetric inverse by cofactors (as Eigen's 3x3 inverse), times l_ref / 2 into J, and
+  // b = I^-1 A / 2
   double J[6][kShapeBatch], b[3][kShapeBatch];
   for (int i = 0; i < n; ++i) {
     const double xx = I[0][i], yy = I[1][i], zz = I[2][i], xy = I[3][i], xz = I[4][i], yz = I[5][i];
     const double cxx = yy * zz - yz * yz, cxy = xz * yz - xy * zz, cxz = xy * yz - xz * yy;
     const double cyy = xx * zz - xz * xz, cyz = xy * xz - xx * yz, czz = xx * yy - xy * xy;
-    const double inv_det = 1 / (xx * cxx + xy * cxy + xz * cxz);
+    const double inv_det = 1 / (xx * cxx + xy * cxy + xz * cxz), half = 0.5 * inv_det;
     const double ax = A[0][i], ay = A[1][i], az = A[2][i];
-    b[0][i] = inv_det * (cxx * ax + cxy * ay + cxz * az);
-    b[1][i] = inv_det * (cxy * ax + cyy * ay + cyz * az);
-    b[2][i] = inv_det * (cxz * ax + cyz * ay + czz * az);
-    const double scale = l_ref_ * inv_det;
+    b[0][i] = half * (cxx * ax + cxy * ay + cxz * az);
+    b[1][i] = half * (cxy * ax + cyy * ay + cyz * az);
+    b[2][i] = half * (cxz * ax + cyz * ay + czz * az);
+    const double scale = l_ref_ * half;
     J[0][i] = scale * cxx;
     J[1][i] = scale * cyy;
     J[2][i] = scale * czz;
@@ -532,39 +533,45 @@ void ReducedDynamics::PrepareStages(double t, double h, std::span<const double> 
 void ReducedDynamics::StageDerivative(int k, const DiveState& x, DiveState& dxdt) {
   ++evaluations_;
   const Eigen::Vector3d l(x[0], x[1], x[2]);
-  if (rigid_) return Derivative(x, J_rigid_ * l, dxdt);
+  if (rigid_) return Derivative(x, HalfOmega(J_rigid_, Eigen::Vector3d::Zero(), l), dxdt);
   const ShapeTerms& shape = *banks_[bank_].of[k];
-  Derivative(x, shape.J_B * l - shape.b_B, dxdt);
+  Derivative(x, HalfOmega(shape.J_B, shape.b_B, l), dxdt);
 }
 
-inline Eigen::Vector3d ReducedDynamics::OmegaOf(const DiveState& x, double t) {
+inline Eigen::Vector3d ReducedDynamics::HalfOmegaOf(const DiveState& x, double t) {
   // the shape terms before the state is loaded, so that no register need survive the lookup
   const ShapeTerms* shape = rigid_ ? nullptr : &ShapeAt(t);
   const Eigen::Vector3d l(x[0], x[1], x[2]);
-  return shape ? Eigen::Vector3d(shape->J_B * l - shape->b_B) : Eigen::Vector3d(J_rigid_ * l);
+  return shape ? HalfOmega(shape->J_B, shape->b_B, l)
+               : HalfOmega(J_rigid_, Eigen::Vector3d::Zero(), l);
 }
 
-Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) { return OmegaOf(x, t); }
+Eigen::Vector3d ReducedDynamics::Omega(const DiveState& x, double t) {
+  return 2 * HalfOmegaOf(x, t);
+}
 
 void ReducedDynamics::operator()(const DiveState& x, DiveState& dxdt, double t) {
   ++evaluations_;
-  Derivative(x, OmegaOf(x, t), dxdt);
+  Derivative(x, HalfOmegaOf(x, t), dxdt);
 }
 
 inline void ReducedDynamics::Derivative(const DiveState& x, const Eigen::Vector3d& W,
                                         DiveState& dxdt) {
-  const Eigen::Vector3d L(x[0], x[1], x[2]);
-  const Eigen::Vector3d Ldot = L.cross(W);
-  dxdt[0] = Ldot.x();
-  dxdt[1] = Ldot.y();
-  dxdt[2] = Ldot.z();
-  // q' = q (0, W) / 2 with the Hamilton product, q = (w, x, y, z)
+  // W = Omega / 2; L' = L x Omega = 2 L x W and L.Omega = 2 L.W, exactly
+  const double lx = 2 * x[0], ly = 2 * x[1], lz = 2 * x[2];
+  // q' = q (0, W) with the Hamilton product, q = (w, x, y, z)
   const double qw = x[3], qx = x[4], qy = x[5], qz = x[6];
-  dxdt[3] = 0.5 * (-qx * W.x() - qy * W.y() - qz * W.z());
-  dxdt[4] = 0.5 * (qw * W.x() + qy * W.z() - qz * W.y());
-  dxdt[5] = 0.5 * (qw * W.y() + qz * W.x() - qx * W.z());
-  dxdt[6] = 0.5 * (qw * W.z() + qx * W.y() - qy * W.x());
-  dxdt[7] = L.dot(W);
+  // written as two blocks of four, as the stages load them, so that their loads take the
+  // values straight from the store buffer (a load spanning several smaller stores waits for
+  // them to reach the cache)
+  using Four = double __attribute__((vector_size(32)));
+  const Four head = {ly * W.z() - lz * W.y(), lz * W.x() - lx * W.z(), lx * W.y() - ly * W.x(),
+                     -(qx * W.x() + qy * W.y()) - qz * W.z()};
+  const Four tail = {(qy * W.z() - qz * W.y()) + qw * W.x(), (qz * W.x() - qx * W.z()) + qw * W.y(),
+                     (qx * W.y() - qy * W.x()) + qw * W.z(),
+                     (lx * W.x() + ly * W.y()) + lz * W.z()};
+  std::memcpy(dxdt.data(), &head, sizeof head);
+  std::memcpy(dxdt.data() + 4, &tail, sizeof tail);
 }
 
 }  // namespace salto

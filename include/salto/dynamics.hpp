@@ -88,12 +88,22 @@ class ReducedDynamics {
   long shape_evaluations() const { return shape_evaluations_; }
 
  private:
-  // l_ref I^-1 (J_B, rad/s per unit of the scaled state) and I^-1 A (b_B, rad/s) at one time:
-  // Omega_B = J_B x[0..2] - b_B
+  // Half of l_ref I^-1 (J_B, rad/s per unit of the scaled state) and of I^-1 A (b_B, rad/s) at
+  // one time: Omega_B / 2 = J_B x[0..2] - b_B. Halves, because q' = q (0, Omega / 2) needs the
+  // half and L' = 2 L x (Omega / 2) is as exact: scaling by 2 rounds nothing, and one multiply
+  // less lies on the chain from stage to stage.
   struct ShapeTerms {
     Eigen::Matrix3d J_B;
     Eigen::Vector3d b_B;
   };
+  // Omega_B / 2 from ShapeTerms (rigid: J_rigid_, b = 0) and l = x[0..2], summed so that the
+  // terms in l arrive last: the shortest chain of dependent operations from l
+  static Eigen::Vector3d HalfOmega(const Eigen::Matrix3d& J, const Eigen::Vector3d& b,
+                                   const Eigen::Vector3d& l) {
+    return {(J(0, 0) * l.x() - b.x()) + (J(0, 1) * l.y() + J(0, 2) * l.z()),
+            (J(1, 1) * l.y() - b.y()) + (J(1, 0) * l.x() + J(1, 2) * l.z()),
+            (J(2, 2) * l.z() - b.z()) + (J(2, 0) * l.x() + J(2, 1) * l.y())};
+  }
   // Remembered times: an open-addressing table (linear probing from a hash of the time's bits),
   // cleared when half full, so that a lookup is one or two compares.
   static constexpr int kShapeCacheBits = 7;
@@ -130,11 +140,11 @@ class ReducedDynamics {
   double l_ref_;
   double t1_ = 0;
   bool rigid_ = false;
-  Eigen::Matrix3d I_rigid_, J_rigid_;  // I (kg m^2) and l_ref I^-1 of a rigid interval
-  // Omega_B (rad/s) at state x and time t: Omega's and the right-hand side's one formula
-  Eigen::Vector3d OmegaOf(const DiveState& x, double t);
-  // the right-hand side given Omega_B: operator()'s and StageDerivative's one formula
-  static void Derivative(const DiveState& x, const Eigen::Vector3d& W, DiveState& dxdt);
+  Eigen::Matrix3d I_rigid_, J_rigid_;  // I (kg m^2) and l_ref I^-1 / 2 of a rigid interval
+  // Omega_B / 2 (rad/s) at state x and time t: Omega's and the right-hand side's one formula
+  Eigen::Vector3d HalfOmegaOf(const DiveState& x, double t);
+  // the right-hand side given Omega_B / 2: operator()'s and StageDerivative's one formula
+  static void Derivative(const DiveState& x, const Eigen::Vector3d& W_half, DiveState& dxdt);
   // PrepareStages' terms: two banks, this step's and the one before (whose start or end may be
   // this step's start), each with the stage times and a pointer per stage into its terms
   struct StageBank {

@@ -120,15 +120,16 @@ class Rkf78 {
     (Stage<k>(sys, x, t, h, std::make_index_sequence<k>()), ...);
   }
 
-  // k_[k] = f(x + h sum_j a[k][j] k_[j], t + c[k] h), with the terms of zero weight left out
-  // (double template arguments would say it more directly, but clang 14 has none)
+  // k_[k] = f(x + sum_j (h a[k][j]) k_[j], t + c[k] h), with the terms of zero weight left out
+  // and the latest stage added last: a stage waits on the one before for one multiply and one
+  // add (double template arguments would say it more directly, but clang 14 has none)
   template <std::size_t k, class System, std::size_t... j>
   void Stage(System& sys, const State& x, double t, double h, std::index_sequence<j...>) {
     State y;
     for (std::size_t i = 0; i < N; ++i) {
-      double sum = 0;
-      (AddStage<k, j>(k_[j][i], &sum), ...);
-      y[i] = x[i] + h * sum;
+      double sum = x[i];
+      (AddStage<k, j>(h, k_[j][i], &sum), ...);
+      y[i] = sum;
     }
     if constexpr (requires { sys.Stage(k, y, k_[k]); })
       sys.Stage(k, y, k_[k]);  // a system with the stage times' terms prepared
@@ -136,24 +137,24 @@ class Rkf78 {
       sys(y, k_[k], t + Tableau::c[k] * h);
   }
   template <std::size_t k, std::size_t j>
-  static void AddStage(double v, double* sum) {
-    if constexpr (Tableau::a[k][j] != 0) *sum += Tableau::a[k][j] * v;
+  static void AddStage(double h, double v, double* sum) {
+    if constexpr (Tableau::a[k][j] != 0) *sum += (Tableau::a[k][j] * h) * v;
   }
 
-  // out = base + h sum_j w_j k_[j], with the weights b (kSolution) or e (kError)
+  // out = base + sum_j (h w_j) k_[j], with the weights b (kSolution) or e (kError)
   enum Weights { kSolution, kError };
   template <Weights w, std::size_t... j>
   void Combine(const State& base, double h, State* out, std::index_sequence<j...>) const {
     for (std::size_t i = 0; i < N; ++i) {
-      double sum = 0;
-      (AddWeighted<w, j>(k_[j][i], &sum), ...);
-      (*out)[i] = base[i] + h * sum;
+      double sum = base[i];
+      (AddWeighted<w, j>(h, k_[j][i], &sum), ...);
+      (*out)[i] = sum;
     }
   }
   template <Weights w, std::size_t j>
-  static void AddWeighted(double v, double* sum) {
+  static void AddWeighted(double h, double v, double* sum) {
     constexpr double weight = w == kSolution ? Tableau::b[j] : Tableau::e[j];
-    if constexpr (weight != 0) *sum += weight * v;
+    if constexpr (weight != 0) *sum += (weight * h) * v;
   }
 
   double atol_, rtol_;
