@@ -20,7 +20,10 @@ using Policy = boost::math::policies::policy<boost::math::policies::promote_doub
 // the rotation that takes u to e_z, singular only at u = +-e_z (the poles of the orbit's axis).
 Eigen::Matrix3d EulerSection(const Eigen::Vector3d& L_P) {
   const Eigen::Vector3d u = L_P.normalized();
-  const double st = std::hypot(u.x(), u.y()), ct = u.z();
+  // |u| = 1, so the plain root cannot overflow; std::hypot (a slower call) only where the
+  // squares could underflow, next to a pole
+  const double s2 = u.x() * u.x() + u.y() * u.y();
+  const double st = s2 > 1e-200 ? std::sqrt(s2) : std::hypot(u.x(), u.y()), ct = u.z();
   const double sp = u.x() / st, cp = u.y() / st;
   Eigen::Matrix3d E;
   E << cp, -sp, 0, ct * sp, ct * cp, -st, st * sp, st * cp, ct;
@@ -79,6 +82,10 @@ std::optional<FreeRotation> FreeRotation::Make(const Eigen::Matrix3d& I_B,
   f.B_ = std::sqrt(B2);
   f.C_ = std::sqrt(C2);
   f.sigma_ = L_P(2) >= 0 ? 1 : -1;
+  // L_P = (A cn, B sn, sigma C dn) at tau0 (sn^2 + cn^2 = 1 and dn^2 + k^2 sn^2 = 1 by A2, B2, C2)
+  f.sn0_ = L_P(1) / f.B_;
+  f.cn0_ = L_P(0) / f.A_;
+  f.dn0_ = std::abs(L_P(2)) / f.C_;
   f.k2_ = k2;
   f.k_ = std::sqrt(k2);
   f.kc_ = std::sqrt(kc2);
@@ -149,16 +156,19 @@ Eigen::Matrix3d FreeRotation::Lift(const Eigen::Vector3d& L_B) const {
   return R_BM0_ * EulerSection(R_BP_.transpose() * L_B) * R_BP_.transpose();
 }
 
-void FreeRotation::At(double t, Eigen::Vector3d* L_B, Eigen::Quaterniond* q_B0B) const {
+void FreeRotation::At(double t, Eigen::Vector3d* L_B, Eigen::Quaterniond* q_B0B,
+                      double* turn) const {
   if (steady_) {
     if (L_B) *L_B = L0_B_;
     if (q_B0B) *q_B0B = Eigen::Quaterniond(Eigen::AngleAxisd(rate_c_ * t, L0_B_ / l_));
+    if (turn) *turn = rate_c_ * t;
     return;
   }
   double sn, cn, dn, Pi;
   Elliptic(tau0_ + omega_ * t, &sn, &cn, &dn, &Pi);
   const Eigen::Vector3d L_P(A_ * cn, B_ * sn, sigma_ * C_ * dn);
-  const double phi = rate_c_ * t + rate_pi_ * (Pi - Pi0_);
+  const double phi = rate_c_ * t + rate_pi_ * (Pi - Pi0_);  // Turn(t)
+  if (turn) *turn = phi;
   if (L_B) *L_B = R_BP_ * L_P;
   if (q_B0B) {
     // R_B0B = R_BP E(u0)^T R_z(phi) E(u) R_BP^T
@@ -174,17 +184,33 @@ Eigen::Quaterniond FreeRotation::Rotation(double t) const {
   return q;
 }
 
-FreeRotation::Stepper FreeRotation::Steps(double t0, double dt) const {
+FreeRotation::Stepper FreeRotation::Steps(double t0, double dt,
+                                          const Eigen::Matrix3d& R_XB0) const {
   Stepper s;
   s.f_ = this;
+  s.R_XM0_ = R_XB0 * R_BM0_;
   if (steady_) return s;
-  Elliptic(tau0_ + omega_ * t0, &s.sn_, &s.cn_, &s.dn_, nullptr);
+  if (t0 == 0) {  // from L0 itself, without an evaluation
+    s.sn_ = sn0_;
+    s.cn_ = cn0_;
+    s.dn_ = dn0_;
+  } else {
+    Elliptic(tau0_ + omega_ * t0, &s.sn_, &s.cn_, &s.dn_, nullptr);
+  }
   Elliptic(omega_ * dt, &s.sd_, &s.cd_, &s.dd_, nullptr);
   return s;
 }
 
 Eigen::Vector3d FreeRotation::Stepper::momentum() const {
   return f_->steady_ ? f_->L0_B_ : f_->MomentumOf(sn_, cn_, dn_);
+}
+
+Eigen::Matrix3d FreeRotation::Stepper::lifted() const {
+  if (f_->steady_) return R_XM0_;  // Lift = 1, and R_BM0 = 1
+  // Lift(R_BP L_P) = R_BM0 E(L_P) R_BP^T, from L_P directly
+  const FreeRotation& f = *f_;
+  return R_XM0_ * EulerSection(Eigen::Vector3d(f.A_ * cn_, f.B_ * sn_, f.sigma_ * f.C_ * dn_)) *
+         f.R_BP_.transpose();
 }
 
 void FreeRotation::Stepper::Next() {

@@ -36,7 +36,9 @@ BodyAngles SomersaultTiltTwist(const Eigen::Matrix3d& R) {
 
 double Unwrap(double previous, double raw) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
-  return raw + kTwoPi * std::round((previous - raw) / kTwoPi);
+  // nearest whole turn; nearbyint is one instruction where round is a call (they differ only
+  // at exact half turns, where either is right)
+  return raw + kTwoPi * std::nearbyint((previous - raw) / kTwoPi);
 }
 
 }  // namespace salto

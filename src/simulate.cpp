@@ -231,11 +231,12 @@ class Driver {
     const Eigen::Quaterniond q0 = QuaternionOf(x).normalized();
     const Eigen::Matrix3d R_WpB0 = R_WpW_ * q0.toRotationMatrix();
     BodyAngles lift = angles_;  // of R_W'B0 Lift(L_B(t)), unwrapped; Lift(L_B(t0)) = 1
-    FreeRotation::Stepper sub = f.Steps(0, dt);
-    // the angles at time s in the sub-sample after `lift`, for unwrapping the exact ones there
-    auto near = [&](double s) {
+    FreeRotation::Stepper sub = f.Steps(0, dt, R_WpB0);
+    // the angles at a time in the sub-sample after `lift`, given the turn there, for unwrapping
+    // the exact ones there
+    auto near = [&](double turn) {
       BodyAngles a = lift;
-      a.somersault += f.Turn(s);
+      a.somersault += turn;
       return a;
     };
     for (long k = 1; k <= n; ++k) {
@@ -244,18 +245,20 @@ class Driver {
         const double ts = sample_times_[next_sample_];
         Eigen::Vector3d L;
         Eigen::Quaterniond q;
-        f.At(ts - t0, &L, &q);
-        const BodyAngles a = near(ts - t0);
+        double turn;
+        f.At(ts - t0, &L, &q, &turn);
+        const BodyAngles a = near(turn);
         EmitSamplesAt(ts, StateOf(L, q0 * q, x[7] + 2 * f.energy() * (ts - t0) / l_ref), &a);
       }
       if (k == n) break;
       sub.Next();
-      Track(R_WpB0 * f.Lift(sub.momentum()), &lift);
+      Track(sub.lifted(), &lift);
     }
     Eigen::Vector3d L;
     Eigen::Quaterniond q;
-    f.At(T, &L, &q);
-    const BodyAngles a = near(T);
+    double turn;
+    f.At(T, &L, &q, &turn);
+    const BodyAngles a = near(turn);
     x = StateOf(L, q0 * q, x[7] + 2 * f.energy() * T / l_ref);
     for (double v : x)
       if (!std::isfinite(v))

@@ -153,6 +153,34 @@ TEST(FreeRotation, StepperFollowsTheExactMomentum) {
   }
 }
 
+// Started at t = 0 the stepper takes the elliptic functions from L_B(0) itself; its lifted
+// frames are R_XB0 Lift(momentum()), and At's turn is Turn, on random bodies and a steady one.
+TEST(FreeRotation, StepperFromTheStartAndItsLiftedFrames) {
+  std::vector<Case> cases = RandomCases(6, 10);
+  cases.push_back({Eigen::Vector3d(6.0, 5.0, 1.5).asDiagonal(), {6, 5, 1.5}, {0, 0, 30}});
+  const Eigen::Matrix3d R_XB0 =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  int checked = 0;
+  for (const Case& c : cases) {
+    const std::optional<FreeRotation> f = FreeRotation::Make(c.I_B, c.L0);
+    if (!f) continue;
+    ++checked;
+    const double dt = std::isfinite(f->period()) ? f->period() / 19 : 0.1;
+    FreeRotation::Stepper s = f->Steps(0, dt, R_XB0);
+    for (int k = 0; k < 60; ++k, s.Next()) {
+      // the stepper's drift (1e-12 of l, StepperFollowsTheExactMomentum) bounds both
+      EXPECT_LT((s.momentum() - f->Momentum(k * dt)).norm(), 1e-12 * f->l()) << k;
+      EXPECT_LT((s.lifted() - R_XB0 * f->Lift(f->Momentum(k * dt))).norm(), 1e-11) << k;
+      double turn = NAN;
+      Eigen::Vector3d L;
+      Eigen::Quaterniond q;
+      f->At(k * dt, &L, &q, &turn);
+      EXPECT_EQ(turn, f->Turn(k * dt));
+    }
+  }
+  EXPECT_GE(checked, 5);
+}
+
 // Where L_B(0) has no component on axis a, tau0 sits at a quarter period, where Boost's
 // Jacobi functions need the shift of FreeRotation::Elliptic: L_B(0) must come back exactly.
 TEST(FreeRotation, StartsAtTheGivenMomentumAtAQuarterPeriod) {

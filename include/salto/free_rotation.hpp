@@ -42,8 +42,8 @@ class FreeRotation {
   Eigen::Vector3d Momentum(double t) const;
   /// The body's rotation since t = 0, q_B0B(t); unit.
   Eigen::Quaterniond Rotation(double t) const;
-  /// Both at once (shares the elliptic functions).
-  void At(double t, Eigen::Vector3d* L_B, Eigen::Quaterniond* q_B0B) const;
+  /// Both at once (shares the elliptic functions), and Turn(t) (below) where turn is given.
+  void At(double t, Eigen::Vector3d* L_B, Eigen::Quaterniond* q_B0B, double* turn = nullptr) const;
 
   /// The rotation since t = 0 factors as q_B0B(t) = Rot(u0_B, Turn(t)) Lift(L_B(t)): a turn by
   /// the angle phi(t) (rad, continuous, not wrapped) about the initial momentum direction
@@ -68,6 +68,9 @@ class FreeRotation {
    public:
     /// L_B at the current time, kg m^2/s.
     Eigen::Vector3d momentum() const;
+    /// R_XB0 Lift(L_B) at the current time, for the R_XB0 given to Steps (as that product of
+    /// Lift(momentum()), to rounding, for following angles between exact evaluations).
+    Eigen::Matrix3d lifted() const;
     /// Advances by dt.
     void Next();
 
@@ -76,8 +79,10 @@ class FreeRotation {
     const FreeRotation* f_ = nullptr;
     double sn_ = 0, cn_ = 1, dn_ = 1;  // at the current tau
     double sd_ = 0, cd_ = 1, dd_ = 1;  // of the step omega dt
+    Eigen::Matrix3d R_XM0_;            // R_XB0 R_BM0
   };
-  Stepper Steps(double t0, double dt) const;
+  Stepper Steps(double t0, double dt,
+                const Eigen::Matrix3d& R_XB0 = Eigen::Matrix3d::Identity()) const;
 
  private:
   FreeRotation() = default;
@@ -101,6 +106,7 @@ class FreeRotation {
   double energy_ = 0, l_ = 0, period_ = 0, max_rate_ = 0;
   bool steady_ = false;  // L_B exactly on the axis c: constant, the body spins about it
   Eigen::Vector3d L0_B_ = Eigen::Vector3d::Zero();
+  double sn0_ = 0, cn0_ = 1, dn0_ = 1;  // the elliptic functions at tau0, from L0 itself
 };
 
 }  // namespace salto

@@ -92,8 +92,10 @@ class Rkf78 {
     x = x_new;
     t += dt;
     if (worst < 0.5) {
-      worst = std::max(std::pow(5.0, -Tableau::kOrder), worst);
-      dt *= 0.9 * std::pow(worst, -1.0 / Tableau::kOrder);
+      // 0.9 worst^(-1/8) by three square roots, to rounding (std::pow took ~3 % of a dive)
+      static_assert(Tableau::kOrder == 8);
+      worst = std::max(2.56e-6, worst);  // 5^-8 exactly: the step grows at most fivefold
+      dt *= 0.9 / std::sqrt(std::sqrt(std::sqrt(worst)));
     }
     return StepResult::kAccepted;
   }
