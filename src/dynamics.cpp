@@ -233,11 +233,38 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
   b.coordinate = coordinate;
   b.mass = c.mass;
   b.terms.setZero();
-  const double q0 = ws_.q[coordinate], qdot0 = ws_.qdot[coordinate];
+  // the segment's orientation and angular velocity at each angle, as UpdateSegmentKinematics
+  // forms them but with the angle's cosine and sine from the table (its joint centre, and that
+  // centre's velocity, do not depend on the segment's own angles)
+  const int r = c.segment;
+  const Segment& s = model_.segment(r);
+  const Eigen::Matrix3d R_BS0 = ws_.R_BS[r];
+  const Eigen::Vector3d w_BS0_B = ws_.w_BS_B[r];
   for (const auto& [theta, ct, st] : kFitAngles) {
-    ws_.q[coordinate] = theta;
-    ws_.qdot[coordinate] = 1;
-    UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
+    Eigen::Matrix3d R = ws_.R_BS[s.parent] * s.R_PJ0;
+    Eigen::Vector3d w = ws_.w_BS_B[s.parent];
+    for (size_t k = 0; k < s.axes.size(); ++k) {
+      const int q = s.first_coordinate + static_cast<int>(k);
+      const Eigen::Vector3d& a = s.axes[k];
+      if (q != coordinate) {
+        w += (R * a) * ws_.qdot[q];
+        R = R * Eigen::AngleAxisd(ws_.q[q], a).toRotationMatrix();
+        continue;
+      }
+      w += R * a;  // at unit rate
+      // Rodrigues: Rot(a, theta) = cos 1 + sin [a]x + (1 - cos) a a^T
+      Eigen::Matrix3d rot = (1 - ct) * a * a.transpose();
+      rot.diagonal().array() += ct;
+      rot(0, 1) -= st * a.z();
+      rot(1, 0) += st * a.z();
+      rot(0, 2) += st * a.y();
+      rot(2, 0) -= st * a.y();
+      rot(1, 2) -= st * a.x();
+      rot(2, 1) += st * a.x();
+      R = R * rot;
+    }
+    ws_.R_BS[r] = R;
+    ws_.w_BS_B[r] = w;
     MassSums term;
     term.p_BoP_B = static_sums_.p_BoP_B;
     AddComposite(c, &term);
@@ -247,9 +274,8 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
         term.angular;
     b.terms += v * FitWeights(ct, st);
   }
-  ws_.q[coordinate] = q0;
-  ws_.qdot[coordinate] = qdot0;
-  UpdateSegmentKinematics(model_, c.segment, ws_.q.data(), ws_.qdot.data(), &ws_);
+  ws_.R_BS[r] = R_BS0;
+  ws_.w_BS_B[r] = w_BS0_B;
   return b;
 }
 
