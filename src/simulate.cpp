@@ -122,6 +122,8 @@ class Driver {
     // tilt = asin(-R_W'B(1, 2)), increasing in it: the largest followed sine is the largest tilt
     result_.max_tilt = std::max(result_.max_tilt, std::asin(std::min(1.0, max_sin_tilt_)));
     result_.dynamic_phase = l0_ > 0 ? x[7] : 0;
+    if (l_hat_ > 0) result_.diagnostics.norm_defect = defect_ / l_hat_;
+    if (l0_ > 0) result_.diagnostics.momentum_drift = std::sqrt(drift2_) / l0_;
     result_.diagnostics.rhs_evaluations = system_.evaluations();
     return std::move(result_);
   }
@@ -264,9 +266,7 @@ class Driver {
       if (!std::isfinite(v))
         throw SimulationError("the state is not finite at t = " + std::to_string(t1) + " s");
     const Eigen::Quaterniond q1 = QuaternionOf(x);
-    if (l0_ > 0)
-      result_.diagnostics.momentum_drift =
-          std::max(result_.diagnostics.momentum_drift, (q1 * L - l_W0_).norm() / l0_);
+    if (l0_ > 0) drift2_ = std::max(drift2_, (q1 * L - l_W0_).squaredNorm());
     angles_ = Follow(a, q1);
     result_.max_tilt = std::max(result_.max_tilt, std::abs(angles_.tilt));
     ++result_.diagnostics.closed_form_intervals;
@@ -285,16 +285,13 @@ class Driver {
       if (!std::isfinite(v))
         throw SimulationError("the state is not finite at t = " + std::to_string(t) + " s");
     const double l_now = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-    if (l_hat_ > 0)
-      result_.diagnostics.norm_defect =
-          std::max(result_.diagnostics.norm_defect, std::abs(l_now - l_hat_) / l_hat_);
-    if (options_.project_invariants) Project(x);
-    const Eigen::Quaterniond q = QuaternionOf(x).normalized();
-    if (l0_ > 0) {
-      const Eigen::Vector3d l_W = q * MomentumOf(x, system_.l_ref());
-      result_.diagnostics.momentum_drift =
-          std::max(result_.diagnostics.momentum_drift, (l_W - l_W0_).norm() / l0_);
-    }
+    defect_ = std::max(defect_, std::abs(l_now - l_hat_));
+    // projected, q is unit to rounding already
+    if (options_.project_invariants) Project(x, l_now);
+    const Eigen::Quaterniond q =
+        options_.project_invariants ? QuaternionOf(x) : QuaternionOf(x).normalized();
+    if (l0_ > 0)
+      drift2_ = std::max(drift2_, (q * MomentumOf(x, system_.l_ref()) - l_W0_).squaredNorm());
     // samples inside this step, from extra steps off the trajectory
     while (next_sample_ < sample_times_.size() && sample_times_[next_sample_] <= t) {
       const double ts = sample_times_[next_sample_];
@@ -328,9 +325,8 @@ class Driver {
     }
   }
 
-  // Restores |L_B| = l and |q_WB| = 1 by scaling.
-  void Project(DiveState& x) const {
-    const double l_now = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  // Restores |L_B| = l and |q_WB| = 1 by scaling, given |L_B| = l_now.
+  void Project(DiveState& x, double l_now) const {
     const double sL = l_now > 0 ? l_hat_ / l_now : 1.0;
     for (int i = 0; i < 3; ++i) x[i] *= sL;
     const double qn = std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]);
@@ -364,7 +360,8 @@ class Driver {
   void EmitSamplesAt(double ts, const DiveState& x_in, const BodyAngles* previous = nullptr) {
     if (next_sample_ >= sample_times_.size() || sample_times_[next_sample_] > ts) return;
     DiveState x = x_in;
-    if (options_.project_invariants) Project(x);  // as on the trajectory itself
+    // as on the trajectory itself
+    if (options_.project_invariants) Project(x, std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
     const Eigen::Quaterniond q = QuaternionOf(x).normalized();
     Samples& s = result_.samples;
     s.t.push_back(ts);
@@ -392,6 +389,9 @@ class Driver {
   // exact evaluations (Track), the tilt of the last exact one
   BodyAngles angles_;
   double max_sin_tilt_ = 0;  // largest |sin tilt| followed
+  // largest ||L_B| - l| (scaled state) and |l_W - l_W(0)|^2 ((kg m^2/s)^2) over the accepted steps
+  // and stage ends, divided once at the end into the diagnostics
+  double defect_ = 0, drift2_ = 0;
   std::vector<double> sample_times_;
   size_t next_sample_ = 0;
   SimulationResult result_;
