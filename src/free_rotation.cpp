@@ -207,10 +207,17 @@ Eigen::Vector3d FreeRotation::Stepper::momentum() const {
 
 Eigen::Matrix3d FreeRotation::Stepper::lifted() const {
   if (f_->steady_) return R_XM0_;  // Lift = 1, and R_BM0 = 1
-  // Lift(R_BP L_P) = R_BM0 E(L_P) R_BP^T, from L_P directly
+  // Lift(R_BP L_P) = R_BM0 E(L_P) R_BP^T, from L_P directly; EulerSection's u = L_P / l with
+  // |L_P| = l on the orbit (the stepper keeps it to 1e-12), so one root and one quotient
   const FreeRotation& f = *f_;
-  return R_XM0_ * EulerSection(Eigen::Vector3d(f.A_ * cn_, f.B_ * sn_, f.sigma_ * f.C_ * dn_)) *
-         f.R_BP_.transpose();
+  const double il = 1 / f.l_;
+  const double ux = f.A_ * il * cn_, uy = f.B_ * il * sn_, uz = f.sigma_ * f.C_ * il * dn_;
+  const double s2 = ux * ux + uy * uy;
+  const double st = s2 > 1e-200 ? std::sqrt(s2) : std::hypot(ux, uy), inv = 1 / st;
+  const double sp = ux * inv, cp = uy * inv;
+  Eigen::Matrix3d E;
+  E << cp, -sp, 0, uz * sp, uz * cp, -st, st * sp, st * cp, uz;
+  return R_XM0_ * E * f.R_BP_.transpose();
 }
 
 void FreeRotation::Stepper::Next() {
