@@ -333,7 +333,7 @@ class Driver {
     for (int i = 3; i < 7; ++i) x[i] /= qn;
   }
 
-  // Follows the somersault and twist of R_W'B from *a to within 3e-9 rad (detail::Atan2: enough
+  // Follows the somersault and twist of R_W'B from *a to within 1.3e-5 rad (detail::Atan2: enough
   // to unwrap the exact angles against, which Follow evaluates at the ends of the stages and at
   // the samples), and notes the tilt's sine for max_tilt; a->tilt is left as it was.
   void Track(const Eigen::Matrix3d& R_WpB, BodyAngles* a) {
@@ -342,7 +342,7 @@ class Driver {
     max_sin_tilt_ = std::max(max_sin_tilt_, std::abs(R_WpB(1, 2)));
   }
 
-  // The angle (rad) between orientations q0 and q1, as Eigen's angularDistance, to 3e-9 rad:
+  // The angle (rad) between orientations q0 and q1, as Eigen's angularDistance, to 3e-5 rad:
   // it only caps the next step.
   static double StepAngle(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1) {
     const Eigen::Quaterniond d = q0.conjugate() * q1;
@@ -385,7 +385,7 @@ class Driver {
   Eigen::Matrix3d R_WpW_;
   double l_hat_ = 0;
   double rate_ = -1;  // rad/s: body rotation rate of the last step; < 0 until known
-  // at the last accepted step (sub-sample): somersault and twist followed to 3e-9 rad between
+  // at the last accepted step (sub-sample): somersault and twist followed to 1.3e-5 rad between
   // exact evaluations (Track), the tilt of the last exact one
   BodyAngles angles_;
   double max_sin_tilt_ = 0;  // largest |sin tilt| followed

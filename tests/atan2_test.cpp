@@ -1,5 +1,5 @@
 // detail::Atan2 against std::atan2 (glibc's, correctly rounded: a reference far finer than the
-// 3e-9 rad claimed), on the whole circle at every scale, and at its special points.
+// 1.3e-5 rad claimed), on the whole circle at every scale, and at its special points.
 #include "detail/atan2.hpp"
 
 #include <gtest/gtest.h>
@@ -25,13 +25,12 @@ TEST(Atan2Test, WithinItsAccuracyRoundTheCircleAtEveryScale) {
       ASSERT_LE(error, kAtan2Accuracy) << "y = " << y << ", x = " << x;
     }
   }
-  // the truncated series' error peaks at the ends of the reduced range, at about 2.8e-9: the
-  // bound is the series', not a loose one
-  EXPECT_GT(worst, 1e-9);
+  // the fit's equal ripple reaches 1.22e-5: the bound is the fit's, not a loose one
+  EXPECT_GT(worst, 1e-5);
 }
 
 TEST(Atan2Test, OctantBoundariesAndAxes) {
-  // either side of the reduction's switch tan(pi/8), of the diagonal, and the axes
+  // either side of tan(pi/8) (where an earlier form switched), of the diagonal, and the axes
   for (double z :
        {0.41421356237309503, std::nextafter(0.41421356237309503, 0.0),
         std::nextafter(0.41421356237309503, 1.0), 1.0, std::nextafter(1.0, 0.0), 0.0, 1e-300}) {

@@ -1,13 +1,17 @@
-// atan2 to 3e-9 rad, inline, for following angles between exact evaluations.
+// atan2 to 1.3e-5 rad, inline and without branches, for following angles between exact
+// evaluations.
 //
 // Written by hand because the simulator follows the somersault and twist angles through every
-// step of a dive only to count whole turns (the reported angles are evaluated exactly with
-// std::atan2 at the ends of the stages and at the samples), and glibc's correctly rounded
-// atan2 costs about 130 instructions and a call, three per step: about 6 % of a one-armed dive.
-// Boost.Math and Eigen offer no cheaper double atan2. The argument is reduced to
-// |w| <= tan(pi/8) by the octant symmetries and atan z = pi/4 + atan((z - 1) / (z + 1)); the
-// Taylor series to w^17 (coefficients (-1)^k / (2k + 1), nothing fitted) then leaves less than
-// w^19 / 19 < 2.8e-9 (tests/atan2_test.cpp).
+// step and sub-sample of a dive only to count whole turns (the reported angles are evaluated
+// exactly with std::atan2 at the ends of the stages and at the samples, and unwrapped against
+// the followed ones, which needs them to far less than pi) and to cap the next step's rotation;
+// glibc's correctly rounded atan2 costs about 130 instructions and a call, and a Taylor series
+// after reducing to |z| <= tan(pi/8) (this header's first form, to 3e-9) a second quotient and
+// branches that mispredict: 4 % of a one-armed dive. Boost.Math and Eigen offer no cheaper
+// double atan2. Here z = min/max of |x|, |y| in [0, 1] and atan z = z P(z^2) with P of degree 4,
+// its coefficients fitted for this file (weighted least squares on Chebyshev nodes of [0, 1],
+// iterated towards equal ripple, rounded to 6 digits): largest error 1.22e-5 rad
+// (tests/atan2_test.cpp); then the octant symmetries, as selects.
 #pragma once
 
 #include <algorithm>
@@ -16,30 +20,20 @@
 namespace salto::detail {
 
 /// Its accuracy, rad: |Atan2(y, x) - atan2(y, x)| below this for finite y, x.
-inline constexpr double kAtan2Accuracy = 3e-9;
+inline constexpr double kAtan2Accuracy = 1.3e-5;
 
 /// atan2(y, x) in [-pi, pi] within kAtan2Accuracy, for finite y and x; 0 at (0, 0).
 inline double Atan2(double y, double x) {
   constexpr double kPi = 3.141592653589793;
-  constexpr double kTanPi8 = 0.41421356237309503;  // tan(pi / 8) = sqrt(2) - 1
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
   const double z = hi > 0 ? lo / hi : 0;  // in [0, 1]
-  const bool upper = z > kTanPi8;
-  const double w = upper ? (z - 1) / (z + 1) : z;  // |w| <= tan(pi / 8)
-  const double w2 = w * w;
-  double p = 1.0 / 17;
-  p = p * w2 - 1.0 / 15;
-  p = p * w2 + 1.0 / 13;
-  p = p * w2 - 1.0 / 11;
-  p = p * w2 + 1.0 / 9;
-  p = p * w2 - 1.0 / 7;
-  p = p * w2 + 1.0 / 5;
-  p = p * w2 - 1.0 / 3;
-  double a = w + w * w2 * p;  // atan w
-  if (upper) a += kPi / 4;    // atan z
-  if (ay > ax) a = kPi / 2 - a;
-  if (x < 0) a = kPi - a;
+  const double z2 = z * z;
+  const double p =
+      0.999866 + z2 * (-0.330305 + z2 * (0.180159 + z2 * (-0.0851563 + z2 * 0.0208451)));
+  double a = z * p;               // atan z, in [0, pi/4]
+  a = ay > ax ? kPi / 2 - a : a;  // the octant above the diagonal
+  a = x < 0 ? kPi - a : a;        // the left half plane
   return std::copysign(a, y);
 }
 
