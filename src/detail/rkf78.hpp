@@ -5,12 +5,13 @@
 // controlled_runge_kutta) keeps its coefficients in arrays filled at run time, so every stage
 // sums all earlier stages, the half of Fehlberg's coefficients that are zero included (78
 // products for the stages, 13 each for the solution and the error, where 55, 7 and 4 are
-// nonzero), and copies the state between its own buffers: about a quarter of a one-armed dive's
-// instructions. Here the tableau is a compile-time constant, so only the nonzero terms are
-// formed, and the stages accumulate in place. The method, the error norm and the step-size
-// rules are odeint's, so that a dive takes the same steps as it did with odeint's stepper
-// (tests/rkf78_test.cpp compares the two step by step, and the tableau with odeint's bit for
-// bit).
+// nonzero), and copies the state between its own buffers: a tenth of a one-armed dive's
+// instructions; nor can its system be asked for a stage by number, which lets the dive's
+// right-hand side read a step's prepared shape terms without looking their times up. Here the
+// tableau is a compile-time constant, so only the nonzero terms are formed, the latest stage
+// last. The method, the error norm and the step-size rules are odeint's, so that a dive takes
+// the same steps as it did with odeint's stepper (tests/rkf78_test.cpp compares the two step by
+// step, and the tableau with odeint's bit for bit).
 //
 // E. Fehlberg, "Classical fifth-, sixth-, seventh-, and eighth-order Runge-Kutta formulas with
 // stepsize control", NASA TR R-287 (1968); the solution propagated is the eighth-order one.
@@ -94,7 +95,7 @@ class Rkf78 {
     if (worst < 0.5) {
       // 0.9 worst^(-1/8) by three square roots, to rounding (std::pow took ~3 % of a dive)
       static_assert(Tableau::kOrder == 8);
-      worst = std::max(2.56e-6, worst);  // 5^-8 exactly: the step grows at most fivefold
+      worst = std::max(2.56e-6, worst);  // 5^-8: the step grows at most fivefold
       dt *= 0.9 / std::sqrt(std::sqrt(std::sqrt(worst)));
     }
     return StepResult::kAccepted;
