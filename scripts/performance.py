@@ -476,8 +476,8 @@ Summary: {wp_summary}.{default_note}
 
 ## salto per dive at the defaults
 
-Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive (the median of 7
-repetitions, and the fastest of them), wall time beside it
+Google Benchmark, rtol 1e-10 with the default integrator; CPU time per dive (the median of 15
+repetitions of 0.2 s, and the fastest of them), wall time beside it
 (they differ when the other core is busy).
 
 {simulate_table}
@@ -687,8 +687,8 @@ def main():
 
     progress("Google Benchmark: Simulate, RhsEvaluation")
     min_time = "0.05" if args.quick else None
-    gb = google_benchmark(salto_bench, "Simulate/|RhsEvaluation", min_time,
-                          repetitions=2 if args.quick else 7)
+    gb = google_benchmark(salto_bench, "Simulate/|RhsEvaluation", min_time or "0.2",
+                          repetitions=2 if args.quick else 15)
     sims = [b for b in gb if b["name"].startswith("Simulate/")]
     rhs = [b for b in gb if b["name"].startswith("RhsEvaluation/")]
     segments = {p["example"]: (p["segments"], p["duration"]) for p in points}
