@@ -481,35 +481,6 @@ void ReducedDynamics::SwungShapes(const double* t, int n, ShapeTerms* const* out
   StoreShapes(I, A, n, out);
 }
 
-void ReducedDynamics::PrepareShapes(std::span<const double> times) {
-  if (rigid_) return;
-  // room for all of them, so that no claim below clears the entries claimed before it
-  constexpr size_t kRoom = kShapeCache / 2;
-  if (times.size() > kRoom) {
-    PrepareShapes(times.first(kRoom));
-    PrepareShapes(times.subspan(kRoom));
-    return;
-  }
-  if (static_cast<size_t>(cache_used_) + times.size() > kRoom) ForgetShapes();
-  if (!common_ && swung_moves_.empty()) {
-    for (double t : times) ShapeAt(t);
-    return;
-  }
-  double todo[kShapeBatch];
-  ShapeTerms* entries[kShapeBatch];
-  int m = 0;
-  for (double t : times) {
-    if (Remembered(t)) continue;
-    todo[m] = t;
-    entries[m++] = Claim(t);
-    if (m == kShapeBatch) {
-      BatchShapes(todo, m, entries);
-      m = 0;
-    }
-  }
-  BatchShapes(todo, m, entries);
-}
-
 void ReducedDynamics::PrepareStages(double t, double h, std::span<const double> c) {
   assert(c.size() <= static_cast<size_t>(kMaxStages));
   if (rigid_) return;  // StageDerivative takes J_rigid_

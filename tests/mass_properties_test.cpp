@@ -319,56 +319,6 @@ TEST(MassProperties, RememberedShapeTermsAreThoseOfTheirTime) {
   EXPECT_EQ(rhs.Omega(x, 0.5 * dive.duration), fresh.Omega(x, 0.5 * dive.duration));
 }
 
-// Shape terms prepared ahead for a batch of times (an rkf78 step's, more than one batch's worth,
-// a repeat) are the bits that evaluating each time alone gives, each distinct time computed
-// once: on the common-angle and the limbs-only paths, which compute them together, and on the
-// general one.
-TEST(MassProperties, PreparedShapeTermsAreTheBitsOfOneTimeAtATime) {
-  std::mt19937_64 rng(81);
-  testing::RandomDiveOptions o;
-  o.segments = 6;
-  const Dive one_arm = io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) +
-                                        "/examples/one_arm_1.5_somersaults_2_twists.yaml");
-  int common = 0, limbs = 0, general = 0;
-  std::vector<Dive> dives = {one_arm};
-  for (int i = 0; i < 4; ++i) dives.push_back(testing::RandomDive(rng, o));
-  for (const Dive& dive : dives) {
-    ReducedDynamics prepared(dive.body, dive.motion, 1.0), alone(dive.body, dive.motion, 1.0);
-    std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
-    b.insert(b.begin(), 0.0);
-    b.push_back(dive.duration);
-    const DiveState x{3, -20, 7, 1, 0, 0, 0, 0};
-    for (size_t k = 0; k + 1 < b.size(); ++k) {
-      prepared.SetInterval(b[k], b[k + 1]);
-      if (prepared.interval_is_rigid()) continue;
-      (prepared.common_angle() ? common : prepared.limbs_only() ? limbs : general) += 1;
-      // 21 times (one of them twice) across the interval, the ends included, all remembered;
-      // then 81, more than the table holds at once, each still computed once
-      for (int count : {21, 81}) {
-        prepared.SetInterval(b[k], b[k + 1]);
-        std::vector<double> times;
-        for (int i = 0; i < count; ++i)
-          times.push_back(b[k] + (b[k + 1] - b[k]) * i / (count - 1.0));
-        times.insert(times.begin() + 8, times[7]);
-        const long before = prepared.shape_evaluations();
-        prepared.PrepareShapes(times);
-        EXPECT_EQ(prepared.shape_evaluations() - before, count);
-        const long prepared_count = prepared.shape_evaluations();
-        for (double t : times) {
-          alone.SetInterval(b[k], b[k + 1]);
-          EXPECT_EQ(prepared.Omega(x, t), alone.Omega(x, t)) << t;
-        }
-        if (count == 21) {
-          EXPECT_EQ(prepared.shape_evaluations(), prepared_count);
-        }
-      }
-    }
-  }
-  EXPECT_GE(common, 2);  // the one-armed diver's two moves at least
-  EXPECT_GT(limbs, 0);
-  EXPECT_GT(general, 0);
-}
-
 // An rkf78 step makes the segment sums at 10 distinct times of its 13 stages, and the next step
 // starts where the last one ended: 9 new times per step.
 TEST(MassProperties, OneRungeKuttaStepSumsTheSegmentsAtItsDistinctTimes) {

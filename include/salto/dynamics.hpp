@@ -38,10 +38,9 @@ using DiveState = std::array<double, 8>;
 /// of the one before, a rejected step retries from the same time), so recent times are
 /// remembered (a small table indexed by a hash of the time): the same time gives the same bits
 /// without summing the segments again. Since they depend on time alone, an integrator can also
-/// have them computed ahead for all of a step's stage times at once (PrepareShapes), which lets
-/// the evaluations overlap instead of each waiting on its own chain of dependent operations; or
-/// have a step's stages prepared (PrepareStages) and read them by stage (StageDerivative), with
-/// no lookup at all (salto's rkf78).
+/// have them computed ahead for all of a step's stage times at once (PrepareStages), which lets
+/// the evaluations overlap instead of each waiting on its own chain of dependent operations, and
+/// read them by stage (StageDerivative), with no lookup at all (salto's rkf78).
 class ReducedDynamics {
  public:
   ReducedDynamics(const BodyModel& model, const Motion& motion, double l_ref);
@@ -53,11 +52,6 @@ class ReducedDynamics {
   const Eigen::Matrix3d& rigid_inertia() const { return I_rigid_; }
 
   void operator()(const DiveState& x, DiveState& dxdt, double t);
-
-  /// Computes and remembers the shape terms (I^-1 and I^-1 A) at these times, s, ahead of the
-  /// evaluations that will ask for them: the values are those an evaluation at each time would
-  /// compute, bit for bit. Times already remembered cost a lookup.
-  void PrepareShapes(std::span<const double> times);
 
   /// Computes the shape terms at the stage times t + c[k] h, k < c.size() <= kMaxStages, of one
   /// Runge-Kutta step (t, h in s) together and keeps them for StageDerivative, without the
@@ -117,7 +111,7 @@ class ReducedDynamics {
   // ShapeAt for a time not remembered: computed and remembered (ShapeAt's hit stays inline)
   const ShapeTerms& NewShapeAt(double t);
   // The terms of the common angle at the n <= kShapeBatch times t[i] into *out[i], one formula
-  // step at a time over all times (ShapeAt's and PrepareShapes' one code, so the same bits).
+  // step at a time over all times (ShapeAt's and PrepareStages' one code, so the same bits).
   static constexpr int kShapeBatch = 16;
   void CommonShapes(const double* t, int n, ShapeTerms* const* out) const;
   // The same when every moving coordinate swings one body with a move of its own (swung_moves_
