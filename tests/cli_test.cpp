@@ -20,11 +20,7 @@ const std::string kValid = kSource + "/tests/data/valid_two_segments.yaml";
 
 std::string Salto(const std::string& args) { return SaltoBinary() + " " + args; }
 
-std::filesystem::path TempDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("salto_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path TempDir() { return testing::FreshTempDir("salto_cli"); }
 
 // Whole numbers are decimal as written: CLI11 alone reads a leading zero as octal (010 as 8).
 TEST(Cli, WholeNumbersWithLeadingZerosAreDecimal) {
@@ -38,6 +34,7 @@ TEST(Cli, WholeNumbersWithLeadingZerosAreDecimal) {
             0);
   EXPECT_EQ(nlohmann::json::parse(ReadFile(json))["samples"]["t"].size(), 7u);
   EXPECT_EQ(RunCommand(Salto("simulate -q " + kValid + " --samples +-7")).status, 2);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, SimulatePrintsASummaryAndWritesJsonAndCsv) {

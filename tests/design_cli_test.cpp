@@ -32,12 +32,7 @@ constexpr double kSameDesign = 1e-12;
 
 std::string Salto(const std::string& args) { return SaltoBinary() + " " + args; }
 
-std::filesystem::path TempDir() {
-  auto dir =
-      std::filesystem::temp_directory_path() / ("salto_design_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path TempDir() { return testing::FreshTempDir("salto_design_cli"); }
 
 // Simulates a dive file with the CLI and returns the JSON results.
 nlohmann::json SimulateJson(const std::string& file, const std::filesystem::path& dir) {

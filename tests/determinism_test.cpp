@@ -3,7 +3,6 @@
 // files must agree byte for byte. One simulation runs on one thread; scans (and batches, see
 // tests/parallel_test.cpp) run on several and must give the same bytes for every thread count.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -20,9 +19,7 @@ using testing::RunCommand;
 using testing::SaltoBinary;
 
 TEST(Determinism, EveryExampleGivesTheSameBytesThreeTimes) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("salto_determinism_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::FreshTempDir("salto_determinism");
   const auto examples = testing::ShippedExamples();
   ASSERT_GE(examples.size(), 3u);
   for (const auto& example : examples) {

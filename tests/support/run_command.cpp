@@ -18,6 +18,14 @@ std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
+std::filesystem::path FreshTempDir(const std::string& prefix) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 CommandResult RunCommand(const std::string& command) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(std::rand());

@@ -1,6 +1,7 @@
 // Runs a command line for end-to-end tests, capturing its exit status and both streams.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace salto::testing {
@@ -18,5 +19,10 @@ std::string SaltoBinary();
 
 /// Contents of a file ("" when missing).
 std::string ReadFile(const std::string& path);
+
+/// An empty folder of this process's own under the temporary folder, named prefix_<pid>:
+/// emptied first, because process ids come round again and a test stopped by a failed
+/// assertion leaves its folder behind.
+std::filesystem::path FreshTempDir(const std::string& prefix);
 
 }  // namespace salto::testing
