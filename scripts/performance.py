@@ -567,7 +567,7 @@ step estimate instead of 1e-3 s (455 -> 431 evaluations, -4.4 %).
 Later on 2026-12-16 (instructions per dive by callgrind, before -> after: one-arm 407 k -> 363 k,
 -11 %; designed 3-twist human 647 k -> 538 k, -17 %; 4-twist human 796 k -> 665 k; pike 790 k ->
 725 k; wall time in one process, A against B alternately, one-arm -14 %): the shape terms of all
-of a step's stage times computed together before its stages (`ReducedDynamics::PrepareShapes`),
+of a step's stage times computed together before its stages (`PrepareShapes`, since replaced by `PrepareStages`),
 as structures of arrays that the compiler vectorises, both for the common angle and when every
 moving body is a swung limb with a move of its own (the designed human dives' arms of different
 spans, the pike's arms and legs), the moves' profiles likewise; a branch-free sine and cosine
