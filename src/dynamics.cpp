@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <numbers>
 
 #include "detail/sincos.hpp"
 
@@ -35,19 +34,17 @@ Eigen::Matrix<double, 1, 5> FitWeights(double c, double s) {
       .transpose();
 }
 
-// The five angles 2 pi j / 5 (rad) with their cosines and sines (exact values rounded: cos 72 deg
-// = (sqrt 5 - 1) / 4, sin 72 deg = sqrt(10 + 2 sqrt 5) / 4, cos 144 deg = -(sqrt 5 + 1) / 4,
-// sin 144 deg = sqrt(10 - 2 sqrt 5) / 4), so that no fit calls sin and cos.
+// The cosines and sines of the five angles 2 pi j / 5 (exact values rounded: cos 72 deg =
+// (sqrt 5 - 1) / 4, sin 72 deg = sqrt(10 + 2 sqrt 5) / 4, cos 144 deg = -(sqrt 5 + 1) / 4,
+// sin 144 deg = sqrt(10 - 2 sqrt 5) / 4), so that no fit calls sin and cos; the fits need
+// nothing of the angles but these.
 struct FitAngle {
-  double theta, c, s;
+  double c, s;
 };
 constexpr double kCos72 = 0.30901699437494745, kSin72 = 0.9510565162951535;
 constexpr double kCos144 = -0.8090169943749475, kSin144 = 0.5877852522924731;
-constexpr FitAngle kFitAngles[5] = {{0, 1, 0},
-                                    {2 * std::numbers::pi / 5, kCos72, kSin72},
-                                    {4 * std::numbers::pi / 5, kCos144, kSin144},
-                                    {6 * std::numbers::pi / 5, kCos144, -kSin144},
-                                    {8 * std::numbers::pi / 5, kCos72, -kSin72}};
+constexpr FitAngle kFitAngles[5] = {
+    {1, 0}, {kCos72, kSin72}, {kCos144, kSin144}, {kCos144, -kSin144}, {kCos72, -kSin72}};
 
 // TrigBasis at up to kMax angles, a structure of arrays whose loops vectorise.
 template <int kMax>
@@ -240,7 +237,7 @@ ReducedDynamics::SwungBody ReducedDynamics::Swing(const Composite& c, int coordi
   const Segment& s = model_.segment(r);
   const Eigen::Matrix3d R_BS0 = ws_.R_BS[r];
   const Eigen::Vector3d w_BS0_B = ws_.w_BS_B[r];
-  for (const auto& [theta, ct, st] : kFitAngles) {
+  for (const auto& [ct, st] : kFitAngles) {
     Eigen::Matrix3d R = ws_.R_BS[s.parent] * s.R_PJ0;
     Eigen::Vector3d w = ws_.w_BS_B[s.parent];
     for (size_t k = 0; k < s.axes.size(); ++k) {
@@ -321,7 +318,7 @@ std::optional<ReducedDynamics::CommonAngle> ReducedDynamics::FitCommonAngle() {
   fit.terms.setZero();
   // five equally spaced u at unit rate, as in Swing; q_i = from_i + sigma_i u by the addition
   // theorems
-  for (const auto& [theta, c, s] : kFitAngles) {
+  for (const auto& [c, s] : kFitAngles) {
     SwungTerms terms = SwungTerms::Zero();
     for (size_t i = 0; i < swung_.size(); ++i) {
       const auto [cos_from, sin_from, sigma] = from_sign[i];
