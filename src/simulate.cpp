@@ -30,6 +30,10 @@ Eigen::Quaterniond QuaternionOf(const DiveState& x) {
 Eigen::Vector3d MomentumOf(const DiveState& x, double l_ref) {
   return l_ref * Eigen::Vector3d(x[0], x[1], x[2]);
 }
+// |L_B| / l_ref of the state
+double ScaledMomentumNorm(const DiveState& x) {
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+}
 
 constexpr IntegratorInfo kIntegrators[] = {
     {Integrator::kRungeKuttaFehlberg78, "rkf78", "Runge-Kutta-Fehlberg 7(8)"},
@@ -74,7 +78,7 @@ class Driver {
     const double l_ref = system_.l_ref();
     for (int i = 0; i < 3; ++i) x[i] = dive_.L0_B[i] / l_ref;
     x[3] = 1;
-    l_hat_ = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    l_hat_ = ScaledMomentumNorm(x);
     angles_ = SomersaultTiltTwist(R_WpW_, QuaternionOf(x));
     EmitSamplesAt(0.0, x);
 
@@ -284,7 +288,7 @@ class Driver {
     for (double v : x)
       if (!std::isfinite(v))
         throw SimulationError("the state is not finite at t = " + std::to_string(t) + " s");
-    const double l_now = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double l_now = ScaledMomentumNorm(x);
     defect_ = std::max(defect_, std::abs(l_now - l_hat_));
     // projected, q is unit to rounding already
     if (options_.project_invariants) Project(x, l_now);
@@ -361,7 +365,7 @@ class Driver {
     if (next_sample_ >= sample_times_.size() || sample_times_[next_sample_] > ts) return;
     DiveState x = x_in;
     // as on the trajectory itself
-    if (options_.project_invariants) Project(x, std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]));
+    if (options_.project_invariants) Project(x, ScaledMomentumNorm(x));
     const Eigen::Quaterniond q = QuaternionOf(x).normalized();
     Samples& s = result_.samples;
     s.t.push_back(ts);
