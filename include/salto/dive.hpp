@@ -3,9 +3,11 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "salto/body.hpp"
 #include "salto/motion.hpp"
+#include "salto/solid.hpp"
 
 namespace salto {
 
@@ -16,6 +18,7 @@ struct Dive {
   Motion motion;                                   ///< validated against `body`
   Eigen::Vector3d L0_B = Eigen::Vector3d::Zero();  ///< angular momentum at t = 0 in B, kg m^2/s
   double duration = 0;                             ///< flight time, s, > 0
+  std::vector<PlacedSolid> solids;  ///< the solids the segments are made of, where known (drawing)
 };
 
 }  // namespace salto
