@@ -79,7 +79,7 @@ Dive LoopDive(bool reverse) {
   first.moves = {{0.0, 0.3, a, Profile::kQuintic}, {0.6, 0.3, 0, Profile::kQuintic}};
   second.moves = {{0.3, 0.3, a, Profile::kQuintic}, {0.9, 0.3, 0, Profile::kQuintic}};
   Motion motion = Motion::Build(body, {first, second});
-  return Dive{"loop", std::move(body), std::move(motion), Eigen::Vector3d::Zero(), 1.2};
+  return Dive{"loop", std::move(body), std::move(motion), Eigen::Vector3d::Zero(), 1.2, {}};
 }
 
 // The test's own model of the same body, written from scratch: segment poses from the angles,

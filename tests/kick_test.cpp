@@ -65,7 +65,7 @@ SimulationResult SimulateArm(const BodyModel& body, const Eigen::Vector3d& L0, d
   SimulateOptions options;
   options.closed_form_rigid = false;  // theory against integration (DESIGN.md)
   options.rtol = kSimRtol;
-  return Simulate(Dive{"kick test", body, std::move(motion), L0, duration}, options);
+  return Simulate(Dive{"kick test", body, std::move(motion), L0, duration, {}}, options);
 }
 
 double Energy(const Eigen::Matrix3d& I, const Eigen::Vector3d& L) {
@@ -433,7 +433,7 @@ TEST(Kick, GeneralShapeChangeMatchesTheSimulatorLimit) {
     options.closed_form_rigid = false;  // theory against integration (DESIGN.md)
     options.rtol = kSimRtol;
     const SimulationResult r =
-        Simulate(Dive{"3d kick", body, std::move(motion), L_s, tau}, options);
+        Simulate(Dive{"3d kick", body, std::move(motion), L_s, tau, {}}, options);
     dL.push_back((r.L_B - k.L_t).norm());
     dE.push_back(std::abs(Energy(k.I_t, r.L_B) - k.E_t));
     dR.push_back((r.q_WB.toRotationMatrix() - k.kick.R.transpose()).norm());
@@ -483,7 +483,8 @@ TEST(Kick, TheoremHoldsForAGeneralKickAndItsReverse) {
     options.closed_form_rigid = false;  // theory against integration (DESIGN.md)
     options.rtol = kSimRtol;
     const SimulationResult r = Simulate(
-        Dive{"3d dive", body, std::move(motion), L_s, tau1 + 2 * tau + n * k.T_t + tau5}, options);
+        Dive{"3d dive", body, std::move(motion), L_s, tau1 + 2 * tau + n * k.T_t + tau5, {}},
+        options);
     errors.push_back(std::abs(r.angles.somersault - predicted));
     EXPECT_NEAR(r.twists(), n, 5 * tau);
   }

@@ -331,7 +331,7 @@ TEST(Motion, MergedStopsLeaveTheSimulationUnchanged) {
         {Moves("a", 0, {{a_at, 0.58, 1.2}}),
          Moves("b", 0,
                {{0.1, 0.2, 0.5, Profile::kLinear}, {b_second_at, 0.2, -0.3, Profile::kLinear}})});
-    return Dive{"decimal", std::move(body), std::move(motion), Eigen::Vector3d(2, 40, 5), 0.88};
+    return Dive{"decimal", std::move(body), std::move(motion), Eigen::Vector3d(2, 40, 5), 0.88, {}};
   };
   ASSERT_EQ(0.88 - 0.58 + 0.58, 0.88);
   const SimulationResult decimal = Simulate(dive(0.3, 0.3));

@@ -273,7 +273,7 @@ Dive WithMoveTime(const Dive& base, double tau, double tau3) {
   specs.at(0).moves.at(0).duration = tau;
   specs.at(0).moves.at(1).at = tau + tau3;
   specs.at(0).moves.at(1).duration = tau;
-  return Dive{base.name, base.body, Motion::Build(base.body, specs), base.L0_B, 2 * tau + tau3};
+  return Dive{base.name, base.body, Motion::Build(base.body, specs), base.L0_B, 2 * tau + tau3, {}};
 }
 
 TEST(PhaseSplit, CorrectionSolidAngleShrinksInTheKickLimit) {

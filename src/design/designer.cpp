@@ -338,7 +338,7 @@ double TwistCore::PureSomersaultTime(double somersaults, double somersault_inert
 Dive BuildDive(const BodyModel& body, const Technique& technique, double l, const Timings& timings,
                const std::string& name) {
   Dive d{name, body, Motion::Build(body, MotionSpecs(technique, timings, true)),
-         Eigen::Vector3d(0, l, 0), 0};
+         Eigen::Vector3d(0, l, 0), 0, {}};
   d.duration = timings.flight_time();  // the same sum, in the same order, as the moves' ends
   return d;
 }
@@ -384,7 +384,7 @@ TwistCore SolveTwistCore(const BodyModel& body, const Technique& technique, int 
     Timings stage2;
     stage2.tau2 = tau;
     const Dive d{"stage 2", body, Motion::Build(body, MotionSpecs(technique, stage2, false)),
-                 Eigen::Vector3d(0, l, 0), tau};
+                 Eigen::Vector3d(0, l, 0), tau, {}};
     const SimulationResult r = Simulate(d, options.shooting);
     ++core.simulations;
     core.L_after_move = r.L_B;

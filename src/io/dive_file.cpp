@@ -692,7 +692,7 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
   rd.ExpectMap(takeoff, "takeoff", {"angular_momentum"});
   const Eigen::Vector3d L0 = rd.Vector3(rd.Require(takeoff, "takeoff", "angular_momentum"),
                                         "takeoff.angular_momentum", "kg m^2/s, body frame");
-  return Dive{name, std::move(*model), std::move(*built), L0, duration};
+  return Dive{name, std::move(*model), std::move(*built), L0, duration, {}};
 }
 
 }  // namespace

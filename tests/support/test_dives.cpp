@@ -64,7 +64,7 @@ Dive RandomDive(std::mt19937_64& rng, const RandomDiveOptions& options) {
   BodyModel body = BodyModel::Build(specs);
   Motion motion = Motion::Build(body, motions);
   Eigen::Vector3d L = RandomVector(rng, 1.0).normalized() * options.momentum;
-  return Dive{"random", std::move(body), std::move(motion), L, options.duration};
+  return Dive{"random", std::move(body), std::move(motion), L, options.duration, {}};
 }
 
 Dive RigidBodyDive(const Eigen::Vector3d& J, const Eigen::Vector3d& L0_B, double T) {
@@ -74,7 +74,7 @@ Dive RigidBodyDive(const Eigen::Vector3d& J, const Eigen::Vector3d& L0_B, double
   s.I_Scm_S = J.asDiagonal();
   BodyModel body = BodyModel::Build({s});
   Motion motion = Motion::Rigid(body);
-  return Dive{"rigid", std::move(body), std::move(motion), L0_B, T};
+  return Dive{"rigid", std::move(body), std::move(motion), L0_B, T, {}};
 }
 
 std::vector<std::filesystem::path> ShippedExamples() {
