@@ -1,5 +1,7 @@
 #include "salto/body.hpp"
 
+#include "salto/mass_properties.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <unordered_map>
@@ -28,10 +30,11 @@ void CheckInertia(int k, const Eigen::Matrix3d& I) {
     throw ModelError(k, "inertia", "inertia tensor is not symmetric");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d l = eig.eigenvalues();  // ascending
-  if (!(l(0) > 0))
+  // a point mass (all moments 0) is a segment too: .bioMod models have them
+  if (!(l(0) >= -kTriangleSlack * l.sum()))
     throw ModelError(k, "inertia",
-                     "inertia is not positive definite (smallest principal moment " + Num(l(0)) +
-                         " kg m^2); every principal moment must be > 0");
+                     "inertia is not positive semi-definite (smallest principal moment " +
+                         Num(l(0)) + " kg m^2); every principal moment must be >= 0");
   if (l(0) + l(1) < l(2) * (1 - kTriangleSlack) - kTriangleSlack * l.sum())
     throw ModelError(k, "inertia",
                      "principal moments " + Num(l(0)) + ", " + Num(l(1)) + ", " + Num(l(2)) +
@@ -141,6 +144,20 @@ BodyModel BodyModel::Build(const std::vector<SegmentSpec>& specs) {
     model.total_mass_ += s.mass;
     model.segments_.push_back(std::move(seg));
   }
+  // point-mass segments on one line (or one point) leave the body without inertia about an axis
+  Workspace ws(model);
+  ws.q.setZero();
+  ws.qdot.setZero();
+  const Eigen::Vector3d J =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+          ComputeMassProperties(model, ws.q.data(), ws.qdot.data(), &ws).I_Cm_B,
+          Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  if (!(J(0) > kTriangleSlack * J.sum()))
+    throw ModelError(-1, "inertia",
+                     "the whole body has no moment of inertia about some axis through its centre "
+                     "of mass (principal moments " + Num(J(0)) + ", " + Num(J(1)) + ", " +
+                         Num(J(2)) + " kg m^2): give its segments inertia");
   return model;
 }
 

@@ -61,7 +61,7 @@ TEST(BodyModel, RejectsNonPhysicalSegments) {
   ExpectError({root, bad}, 1, "inertia", "triangle");
   bad = arm;
   bad.I_Scm_S = Eigen::Vector3d(0.1, -0.1, 0.1).asDiagonal();
-  ExpectError({root, bad}, 1, "inertia", "positive definite");
+  ExpectError({root, bad}, 1, "inertia", "positive semi-definite");
   bad = arm;
   bad.I_Scm_S(0, 1) = 0.05;
   ExpectError({root, bad}, 1, "inertia", "symmetric");
@@ -80,6 +80,22 @@ TEST(BodyModel, AcceptsBodiesOnTheTriangleBoundary) {
   auto rod = Seg("rod", "");
   rod.I_Scm_S = Eigen::Vector3d(0.5, 0.5, 1.0).asDiagonal();  // a flat disc: 0.5 + 0.5 = 1
   EXPECT_NO_THROW(BodyModel::Build({rod}));
+}
+
+TEST(BodyModel, AcceptsPointMassesButNotABodyWithoutInertia) {
+  auto root = Seg("trunk", "");
+  auto eye = Seg("eye", "trunk");
+  eye.I_Scm_S.setZero();  // a point mass, as .bioMod models have
+  eye.p_PoSo_P = {0.1, 0, 0.5};
+  EXPECT_NO_THROW(BodyModel::Build({root, eye}));
+  // two point masses on one line: no moment about that line through the centre of mass
+  auto a = Seg("a", "");
+  a.I_Scm_S.setZero();
+  auto b = Seg("b", "a");
+  b.I_Scm_S.setZero();
+  b.p_PoSo_P = {0, 0, 1};
+  ExpectError({a, b}, -1, "inertia", "no moment of inertia");
+  ExpectError({a}, -1, "inertia", "no moment of inertia");
 }
 
 TEST(BodyModel, RejectsBrokenTrees) {

@@ -52,7 +52,7 @@ struct Segment {
   int parent = -1;                    ///< index of the parent segment, -1 for the root
   double mass = 0;                    ///< kg
   Eigen::Vector3d p_SoScm_S;          ///< m
-  Eigen::Matrix3d I_Scm_S;            ///< kg m^2, symmetric positive definite
+  Eigen::Matrix3d I_Scm_S;            ///< kg m^2, symmetric positive semi-definite
   Eigen::Vector3d p_PoSo_P;           ///< m
   Eigen::Matrix3d R_PJ0;              ///< orthonormal, det +1
   std::vector<Eigen::Vector3d> axes;  ///< unit axes of this segment's coordinates
@@ -73,8 +73,9 @@ class BodyModel {
  public:
   /// Validates `specs` and builds the model. The first spec is the root (no parent); the others
   /// may come in any order and are stored parents-first. Checks: non-empty unique names, existing
-  /// parents and no cycles, finite numbers, positive mass, symmetric positive-definite inertia
-  /// satisfying the triangle inequality, proper rotation offsets, 0..3 coordinates with non-zero
+  /// parents and no cycles, finite numbers, positive mass, symmetric positive-semi-definite inertia
+  /// (0 for a point mass) satisfying the triangle inequality, a whole body with inertia about every
+  /// axis, proper rotation offsets, 0..3 coordinates with non-zero
   /// axes and model-wide unique names. Throws ModelError naming the segment and field.
   static BodyModel Build(const std::vector<SegmentSpec>& specs);
 
