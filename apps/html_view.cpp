@@ -5,10 +5,12 @@
 #include <numbers>
 #include <stdexcept>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "salto/pose.hpp"
-#include "viewer_assets.hpp"
+// by its path from here, so that a test may compile this file without the viewer library
+#include "../web/viewer_assets.hpp"
 
 namespace salto::cli {
 namespace {
@@ -104,9 +106,55 @@ void Quaternion(std::string* out, const Eigen::Quaterniond& q) {
   Array(out, Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()), kUnitDigits);
 }
 
+// {"r":..,"t":..}
+void StadiumJson(std::string* out, const Stadium& s) {
+  *out += "{\"r\":";
+  Number(out, s.r, kLengthDigits);
+  *out += ",\"t\":";
+  Number(out, s.t, kLengthDigits);
+  *out += '}';
+}
+
+// One solid of segment `segment` in the frame the page draws that segment in (its ellipsoid's
+// principal axes at its CoM): its name, shape and the pose of its frame F there.
+void SolidJson(std::string* out, const PlacedSolid& solid, const Segment& segment,
+               const InertiaEllipsoid& ellipsoid) {
+  const SolidInView view = PlaceSolidInView(solid, segment, ellipsoid);
+  *out += "{\"name\":";
+  String(out, solid.name);
+  if (const auto* s = std::get_if<StadiumSolid>(&solid.shape)) {
+    *out += ",\"shape\":\"stadium_solid\",\"bottom\":";
+    StadiumJson(out, s->bottom);
+    *out += ",\"top\":";
+    StadiumJson(out, s->top);
+    *out += ",\"height\":";
+    Number(out, s->height, kLengthDigits);
+  } else {
+    const auto& e = std::get<SemiEllipsoid>(solid.shape);
+    *out += ",\"shape\":\"semi_ellipsoid\",\"r\":";
+    Number(out, e.r, kLengthDigits);
+    *out += ",\"height\":";
+    Number(out, e.height, kLengthDigits);
+  }
+  *out += ",\"p\":";
+  Array(out, view.p_EcmFo_E, kLengthDigits);
+  *out += ",\"q\":";
+  Quaternion(out, view.q_EF);
+  *out += '}';
+}
+
 }  // namespace
 
 bool HtmlViewAvailable() { return !web::ViewerScript().empty() && !web::ViewerTemplate().empty(); }
+
+SolidInView PlaceSolidInView(const PlacedSolid& solid, const Segment& segment,
+                             const InertiaEllipsoid& ellipsoid) {
+  const Eigen::Matrix3d R_ES = ellipsoid.R_SE.transpose();
+  SolidInView view;
+  view.p_EcmFo_E = R_ES * (solid.p_SoFo_S - segment.p_SoScm_S);
+  view.q_EF = Eigen::Quaterniond(R_ES * solid.R_SF).normalized();
+  return view;
+}
 
 int HtmlViewSamples(double duration) {
   const double n = std::ceil(kHtmlSamplesPerSecond * duration - 1e-9) + 1;
@@ -122,6 +170,16 @@ std::string DiveViewJson(const Dive& dive, const SimulationResult& r) {
 
   BodyPoser poser(body);
   const std::vector<InertiaEllipsoid>& ellipsoids = poser.ellipsoids();
+  // each segment's solids, in the dive's order
+  std::vector<std::vector<const PlacedSolid*>> solids(n_segments);
+  for (const PlacedSolid& solid : dive.solids) {
+    if (solid.segment < 0 || solid.segment >= n_segments) {
+      throw std::logic_error("solid " + solid.name + " names segment " +
+                             std::to_string(solid.segment) + " of a body of " +
+                             std::to_string(n_segments) + " segments");
+    }
+    solids[solid.segment].push_back(&solid);
+  }
 
   std::string out;
   out.reserve(256 + n_samples * (120 + 60 * n_segments));
@@ -167,6 +225,15 @@ std::string DiveViewJson(const Dive& dive, const SimulationResult& r) {
     Number(&out, s.mass, kMassDigits);
     out += ",\"radii\":";
     Array(&out, ellipsoids[i].radii, kLengthDigits);
+    // only segments made of solids get the key: the others' data stay as they were
+    if (!solids[i].empty()) {
+      out += ",\"solids\":[";
+      for (size_t k = 0; k < solids[i].size(); ++k) {
+        if (k) out += ',';
+        SolidJson(&out, *solids[i][k], s, ellipsoids[i]);
+      }
+      out += ']';
+    }
     out += '}';
   }
   out += ']';

@@ -2,10 +2,15 @@
 // page, three.js and the viewer bundled at build time (web/), the dive's data embedded as JSON.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 
+#include "salto/body.hpp"
 #include "salto/dive.hpp"
+#include "salto/pose.hpp"
 #include "salto/simulate.hpp"
+#include "salto/solid.hpp"
 
 namespace salto::cli {
 
@@ -19,12 +24,28 @@ constexpr double kHtmlSamplesPerSecond = 60;
 /// included, at least 2.
 int HtmlViewSamples(double duration);
 
+/// A solid's frame F in the frame E the page draws its segment in: E has its origin at the
+/// segment's CoM and its axes along the segment's equivalent-inertia ellipsoid's (R_SE), so that
+/// the page poses E per sample and F within it once.
+struct SolidInView {
+  Eigen::Vector3d p_EcmFo_E = Eigen::Vector3d::Zero();       ///< F's origin from the CoM, in E, m
+  Eigen::Quaterniond q_EF = Eigen::Quaterniond::Identity();  ///< F's orientation in E, unit
+};
+
+/// Where `solid` of `segment` lies in the segment's drawing frame E (`ellipsoid` is the
+/// segment's EquivalentEllipsoid): p_EcmFo_E = R_SE^T (p_SoFo_S - p_SoScm_S), R_EF = R_SE^T R_SF.
+SolidInView PlaceSolidInView(const PlacedSolid& solid, const Segment& segment,
+                             const InertiaEllipsoid& ellipsoid);
+
 /// The data the page shows, as compact JSON: the dive's name, duration, l_W, final angles and
 /// stages; per segment its name, parent and the semi-axes of its equivalent-inertia ellipsoid
-/// (m); per sample t (s), q_WB [w, x, y, z], L_B (kg m^2/s), somersaults and twists (turns),
-/// tilt (deg), and per segment its ellipsoid's centre in W relative to the whole-body centre of
-/// mass (m) and the rotation from the ellipsoid's principal axes to W as a unit quaternion.
-/// `r` must hold at least 2 samples (Simulate with options.samples >= 2).
+/// (m), and for a segment that has solids in `dive.solids` those solids (name, shape, and the
+/// pose of each solid's frame in the segment's drawing frame, PlaceSolidInView; a segment
+/// without solids gets no "solids" key); per sample t (s), q_WB [w, x, y, z], L_B (kg m^2/s),
+/// somersaults and twists (turns), tilt (deg), and per segment its ellipsoid's centre in W relative
+/// to the whole-body centre of mass (m) and the rotation from the ellipsoid's principal axes to W
+/// as a unit quaternion. `r` must hold at least 2 samples (Simulate with options.samples >= 2), and
+/// every solid must name a segment of the body (std::logic_error otherwise).
 std::string DiveViewJson(const Dive& dive, const SimulationResult& r);
 
 /// The whole page: the viewer's template with the title, the bundled script and DiveViewJson
