@@ -1,6 +1,7 @@
-// The 3D view of a dive (docs/viewer.md): the body's segments as their equivalent-inertia
-// ellipsoids about the whole-body centre of mass, the angular momentum fixed in space, and an
-// inset of L_B on its sphere in the body frame. The data come from `salto simulate --html`,
+// The 3D view of a dive (docs/viewer.md): the body's segments about the whole-body centre of
+// mass, each as the solids it is made of where the data give them (Yeadon's stadium solids and
+// semi-ellipsoid) and as its equivalent-inertia ellipsoid otherwise, the angular momentum fixed
+// in space, and an inset of L_B on its sphere in the body frame. The data come from `salto simulate --html`,
 // embedded in the page as JSON (apps/html_view.cpp). Space frame W: z up, as in salto.
 import {
   BufferGeometry,
@@ -16,11 +17,13 @@ import {
   LineBasicMaterial,
   LineDashedMaterial,
   LineSegments,
+  Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshStandardMaterial,
   PerspectiveCamera,
   Quaternion,
+  Ray,
   Scene,
   SphereGeometry,
   Vector3,
@@ -111,12 +114,159 @@ function segmentColour(name, k) {
   return [0x9aa8c7, 0xb48ead, 0x88c0d0, 0xebcb8b][k % 4];
 }
 
-// the size of the scene: the farthest ellipsoid point from the centre of mass over the flight
+// ------------------------------------------------------------------------------ the solids
+
+// Points on each half disc of a stadium's outline, both ends included: round to the eye.
+const HALF_DISC = 24;
+
+// A closed indexed mesh from flat arrays of positions, normals and triangle indices.
+function meshGeometry(positions, normals, indices) {
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  g.setAttribute('normal', new Float32BufferAttribute(normals, 3));
+  g.setIndex(indices);
+  return g;
+}
+
+// A stadium solid in its frame F (Yeadon 1990): the stadium `bottom` {r, t} in z = 0 and `top`
+// in z = height, each a rectangle of half-length t along x capped by half discs of radius r,
+// r and t linear in z. The side is lofted between matching points of the two outlines (every
+// outline point moves linearly in z, so the loft is the solid's surface), both ends are capped.
+// The side's normals are the surface's own at each outline point: smooth on the round parts,
+// and on the straight sides the plane's, where the two meet without a crease.
+function stadiumSolidGeometry({ bottom, top, height }) {
+  const h = height;
+  const dr = h > 0 ? (top.r - bottom.r) / h : 0; // dr/dz
+  const dt = h > 0 ? (top.t - bottom.t) / h : 0; // dt/dz
+  // the outline, counter-clockwise seen from +z: the half disc about x = +t from angle -90 to
+  // 90 degrees, then the one about x = -t from 90 to 270; the straight sides join them
+  const outline = [];
+  for (const side of [1, -1]) {
+    for (let j = 0; j < HALF_DISC; ++j) {
+      const a = (side > 0 ? -Math.PI / 2 : Math.PI / 2) + (Math.PI * j) / (HALF_DISC - 1);
+      outline.push({ side, c: Math.cos(a), s: Math.sin(a) });
+    }
+  }
+  const m = outline.length;
+  const positions = [];
+  const normals = [];
+  const indices = [];
+  const at = ({ side, c, s }, st, z) => [side * st.t + st.r * c, st.r * s, z];
+  // the side: bottom and top points k at vertices 2k, 2k + 1. The surface
+  // (side t(z) + r(z) cos a, r(z) sin a, z) has the normal (cos a, sin a, -(r' + t' |cos a|)),
+  // the same all along each line from bottom to top
+  for (const o of outline) {
+    const normal = new Vector3(o.c, o.s, -(dr + dt * Math.abs(o.c))).normalize();
+    positions.push(...at(o, bottom, 0), ...at(o, top, h));
+    normals.push(normal.x, normal.y, normal.z, normal.x, normal.y, normal.z);
+  }
+  for (let k = 0; k < m; ++k) {
+    const b0 = 2 * k;
+    const b1 = 2 * ((k + 1) % m);
+    indices.push(b0, b1, b0 + 1, b1, b1 + 1, b0 + 1);
+  }
+  // the end caps, fans about the stadiums' centres (a stadium is convex), facing out
+  for (const [st, z, nz] of [[bottom, 0, -1], [top, h, 1]]) {
+    const centre = positions.length / 3;
+    positions.push(0, 0, z);
+    normals.push(0, 0, nz);
+    for (const o of outline) {
+      positions.push(...at(o, st, z));
+      normals.push(0, 0, nz);
+    }
+    for (let k = 0; k < m; ++k) {
+      const p0 = centre + 1 + k;
+      const p1 = centre + 1 + ((k + 1) % m);
+      if (nz > 0) indices.push(centre, p0, p1);
+      else indices.push(centre, p1, p0);
+    }
+  }
+  return meshGeometry(positions, normals, indices);
+}
+
+// The upper half (z >= 0) of the ellipsoid with semi-axes (r, r, height) about F's origin, its
+// base disc in z = 0 capped. Normals: the ellipsoid's gradient (x / r^2, y / r^2, z / h^2).
+function semiEllipsoidGeometry({ r, height }) {
+  const h = height;
+  const around = 2 * HALF_DISC;
+  const rings = 16; // from the top (phi = 0) to the base (phi = 90 degrees)
+  const positions = [];
+  const normals = [];
+  const indices = [];
+  for (let i = 0; i <= rings; ++i) {
+    const phi = (Math.PI / 2) * (i / rings);
+    for (let j = 0; j <= around; ++j) {
+      const theta = (2 * Math.PI * j) / around;
+      const x = Math.sin(phi) * Math.cos(theta);
+      const y = Math.sin(phi) * Math.sin(theta);
+      const z = i === rings ? 0 : Math.cos(phi);
+      positions.push(r * x, r * y, h * z);
+      const normal = new Vector3(x / (r || 1), y / (r || 1), z / (h || 1)).normalize();
+      normals.push(normal.x, normal.y, normal.z);
+    }
+  }
+  for (let i = 0; i < rings; ++i) {
+    for (let j = 0; j < around; ++j) {
+      const a = i * (around + 1) + j; // (phi_i, theta_j); below it b, then c, d round
+      const b = a + around + 1;
+      indices.push(a, b, a + 1, b, b + 1, a + 1);
+    }
+  }
+  const centre = positions.length / 3;
+  positions.push(0, 0, 0);
+  normals.push(0, 0, -1);
+  for (let j = 0; j < around; ++j) {
+    const theta = (2 * Math.PI * j) / around;
+    positions.push(r * Math.cos(theta), r * Math.sin(theta), 0);
+    normals.push(0, 0, -1);
+  }
+  for (let j = 0; j < around; ++j) {
+    indices.push(centre, centre + 1 + ((j + 1) % around), centre + 1 + j);
+  }
+  return meshGeometry(positions, normals, indices);
+}
+
+// A solid of the data as a geometry in its frame F, or null for a shape this page does not know
+function solidGeometry(solid) {
+  if (solid.shape === 'stadium_solid') return stadiumSolidGeometry(solid);
+  if (solid.shape === 'semi_ellipsoid') return semiEllipsoidGeometry(solid);
+  return null;
+}
+
+// Per segment, the solids it is drawn as (none: its ellipsoid): each a geometry in F with F's
+// placement `matrix` in the segment's drawing frame E (the ellipsoid's axes at the segment's
+// centre of mass), and `points`, every vertex in E, for the segment's extent.
+const solidParts = segments.map((seg) => {
+  const parts = [];
+  for (const solid of seg.solids || []) {
+    const geometry = solidGeometry(solid);
+    if (!geometry) continue;
+    const matrix = new Matrix4().compose(new Vector3(...solid.p),
+      new Quaternion(solid.q[1], solid.q[2], solid.q[3], solid.q[0]).normalize(),
+      new Vector3(1, 1, 1));
+    parts.push({ name: solid.name, geometry, matrix });
+  }
+  return parts;
+});
+const solidPoints = solidParts.map((parts) => parts.flatMap(({ geometry, matrix }) => {
+  const p = geometry.getAttribute('position');
+  const points = [];
+  for (let i = 0; i < p.count; ++i) points.push(new Vector3().fromBufferAttribute(p, i).applyMatrix4(matrix));
+  return points;
+}));
+const solidCount = solidParts.reduce((sum, parts) => sum + parts.length, 0);
+
+// how far a segment reaches from its centre of mass: its farthest solid vertex, or its
+// ellipsoid's largest semi-axis
+const segmentReach = segments.map((seg, j) => (solidParts[j].length
+  ? Math.max(...solidPoints[j].map((v) => v.length())) : Math.max(...seg.radii)));
+
+// the size of the scene: the farthest point of a segment from the centre of mass over the flight
 let reach = 0;
 for (let k = 0; k < n; ++k) {
   segments.forEach((seg, j) => {
     const p = S.pose[k];
-    const r = Math.hypot(p[7 * j], p[7 * j + 1], p[7 * j + 2]) + Math.max(...seg.radii);
+    const r = Math.hypot(p[7 * j], p[7 * j + 1], p[7 * j + 2]) + segmentReach[j];
     reach = Math.max(reach, r);
   });
 }
@@ -183,26 +333,67 @@ function makeArrow(dir, length, colour, thickness, origin = new Vector3()) {
   return arrow;
 }
 
-// the segments: a unit sphere scaled to each ellipsoid's semi-axes
+// the segments: each a group of its solids, or a unit sphere scaled to its ellipsoid's
+// semi-axes; either way posed in its drawing frame E
 const sphere = new SphereGeometry(1, 48, 32);
 const meshes = segments.map((seg, k) => {
-  const m = new Mesh(sphere, new MeshStandardMaterial({
+  const material = new MeshStandardMaterial({
     color: segmentColour(seg.name, k), roughness: 0.55, metalness: 0.05,
-  }));
-  m.scale.set(...seg.radii.map((r) => Math.max(r, reach * 0.004)));
+  });
+  let m;
+  if (solidParts[k].length) {
+    m = new Group();
+    for (const part of solidParts[k]) {
+      const solid = new Mesh(part.geometry, material);
+      part.matrix.decompose(solid.position, solid.quaternion, solid.scale);
+      solid.name = part.name;
+      m.add(solid);
+    }
+  } else {
+    m = new Mesh(sphere, material);
+    m.scale.set(...seg.radii.map((r) => Math.max(r, reach * 0.004)));
+  }
   m.name = seg.name;
   scene.add(m);
   return m;
 });
 
+// How far the root segment reaches from its centre of mass along the unit vector u of its
+// drawing frame: for an ellipsoid 1 / |u / r|; for solids the farthest crossing of the ray from
+// the centre of mass with their surfaces, or where the ray misses them all (the centre of mass
+// outside them) their farthest point along u.
+const ray = new Ray();
+function rootReachAlong(u) {
+  if (!solidParts[0].length) {
+    const r = segments[0].radii.map((v) => Math.max(v, 1e-6));
+    return 1 / Math.hypot(u.x / r[0], u.y / r[1], u.z / r[2]);
+  }
+  ray.set(new Vector3(), u);
+  const hit = new Vector3();
+  const a = new Vector3();
+  const b = new Vector3();
+  const c = new Vector3();
+  let far = -Infinity;
+  for (const { geometry, matrix } of solidParts[0]) {
+    const p = geometry.getAttribute('position');
+    const index = geometry.getIndex();
+    for (let i = 0; i < index.count; i += 3) {
+      a.fromBufferAttribute(p, index.getX(i)).applyMatrix4(matrix);
+      b.fromBufferAttribute(p, index.getX(i + 1)).applyMatrix4(matrix);
+      c.fromBufferAttribute(p, index.getX(i + 2)).applyMatrix4(matrix);
+      if (ray.intersectTriangle(a, b, c, false, hit)) far = Math.max(far, hit.length());
+    }
+  }
+  if (far > 0) return far;
+  return Math.max(0, ...solidPoints[0].map((v) => v.dot(u)));
+}
+
 // the body frame B at the centre of mass: x forward, y left, z up, each axis poking out of the
-// root segment's ellipsoid (its extent along a direction u in its principal frame: 1 / |u / r|)
+// root segment
 const rootAxes = new Quaternion(S.pose[0][4], S.pose[0][5], S.pose[0][6], S.pose[0][3]);
 function rootExtent(dirB) {
   // at t = 0, q_WB = 1: the root's principal axes in W are its axes in B
-  const u = dirB.clone().applyQuaternion(rootAxes.clone().invert());
-  const r = segments[0].radii.map((v) => Math.max(v, 1e-6));
-  return 1 / Math.hypot(u.x / r[0], u.y / r[1], u.z / r[2]);
+  return rootReachAlong(dirB.clone().applyQuaternion(rootAxes.clone().invert()));
 }
 const bodyAxes = new Group();
 AXIS_COLOURS.forEach((colour, k) => {
@@ -211,7 +402,7 @@ AXIS_COLOURS.forEach((colour, k) => {
 });
 scene.add(bodyAxes);
 
-// a marker on the chest (body +x on the root ellipsoid) shows which way the trunk faces
+// a marker on the chest (body +x on the root segment's surface) shows which way the trunk faces
 const chest = new Mesh(new SphereGeometry(1, 24, 16),
   new MeshStandardMaterial({ color: 0xffffff, roughness: 0.4, emissive: 0x333333 }));
 chest.userData.depth = rootExtent(new Vector3(1, 0, 0));
@@ -426,8 +617,11 @@ function placeLabels(width, height) {
 
 const fmt = (v, digits) => (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
 $('name').textContent = data.dive || 'salto';
-$('summary').textContent = `${segments.length} segments · |L| = ${fmt(lNorm, 1)} kg m²/s · ` +
+$('summary').textContent = `${segments.length} segments` +
+  (solidCount ? ` (${solidCount} solids)` : '') + ` · |L| = ${fmt(lNorm, 1)} kg m²/s · ` +
   `flight ${fmt(duration, 3)} s`;
+// the number of solids drawn, for tests and scripts
+document.body.dataset.solids = String(solidCount);
 if (!(lNorm > 0)) {
   inset.frame.querySelector('.legend').textContent = 'no angular momentum: L = 0';
 }
