@@ -1,7 +1,8 @@
 """The 3D view, `salto simulate FILE --html OUT` (docs/viewer.md): the data embedded in the page
 against the simulation and the Python module, and the page itself in a real browser: headless
 Chromium (Debian's chromium, WebGL by SwiftShader) opens it from disk, reports no error, makes no
-request but for the file, and draws different pictures at different times."""
+request but for the file, and draws different pictures at different times; a body made of solids
+(stadium solids, a semi-ellipsoid) is drawn as those solids instead of its ellipsoids."""
 
 import io
 import json
@@ -264,3 +265,68 @@ def test_keys_and_the_slider_move_the_time(browser):
     assert browser.evaluate("document.body.dataset.t") == "1.250000"
     assert browser.evaluate("document.getElementById('clock').textContent").startswith("1.250 /")
     assert browser.problems() == []
+
+
+# ------------------------------------------------------------------- a body drawn as its solids
+
+# F's axes x, y, z along the drawing frame's y, z, x: a solid's height along the ellipsoid's
+# longest axis (x: the radii come longest first), its width along the middle one
+ALONG_X = [0.5, 0.5, 0.5, 0.5]
+
+
+def with_solids(html, data, segments):
+    """The page `html` with its data's `segments` given solids (as apps/html_view.cpp writes them,
+    docs/viewer.md): a tapered stadium solid the length of each one's ellipsoid, and for the head
+    a semi-ellipsoid on top of it. Returns the page and the number of solids."""
+    data = json.loads(json.dumps(data))
+    count = 0
+    for seg in data["segments"]:
+        if seg["name"] not in segments:
+            continue
+        a, b, c = seg["radii"]
+        solids = [{"name": seg["name"] + "_s", "shape": "stadium_solid",
+                   "bottom": {"r": c, "t": b - c}, "top": {"r": 0.7 * c, "t": 0.8 * (b - c)},
+                   "height": 2 * a, "p": [-a, 0, 0], "q": ALONG_X}]
+        if seg["name"] == "head":
+            solids[0]["height"] = a
+            solids.append({"name": "head_top", "shape": "semi_ellipsoid", "r": c, "height": a,
+                           "p": [0, 0, 0], "q": ALONG_X})
+        seg["solids"] = solids
+        count += len(solids)
+    m = DATA.search(html)
+    return html[:m.start(1)] + json.dumps(data) + html[m.end(1):], count
+
+
+def test_a_body_of_solids_is_drawn_as_its_solids(tmp_path):
+    if find_chromium() is None:
+        pytest.skip("chromium not found (scripts/install-deps.sh installs it)")
+    path, html, data = make_page(str(tmp_path), HUMAN, "--samples", "31")
+    drawn = {"trunk", "head", "left_upper_arm", "right_upper_arm", "left_thigh", "right_thigh",
+             "left_shank", "right_shank"}  # the forearms, hands and feet stay ellipsoids
+    page, count = with_solids(html, data, drawn)
+    solids = tmp_path / "solids.html"
+    solids.write_text(page, encoding="utf-8")
+    assert count == 9
+    hash_ = "t=0.6&paused&view=-70,10"
+    shots = {}
+    with Chromium(width=WIDTH, height=HEIGHT) as b:
+        for name, url in (("ellipsoids", path), ("solids", str(solids))):
+            b.open(f"file://{url}#{hash_}")
+            b.wait_for("document.getElementById('status').dataset.state !== 'loading'", timeout=60)
+            status = b.evaluate("document.getElementById('status').dataset.state + ': ' + "
+                                "document.getElementById('status').textContent")
+            assert status.startswith("ready"), (name, status)
+            b.wait_for("document.body.dataset.t === '0.600000'")
+            b.next_frames(2)
+            shots[name] = pixels(b.screenshot())
+            assert b.evaluate("document.body.dataset.solids") == ("0" if name == "ellipsoids" else str(count))
+        assert b.problems() == []
+        assert all(url.startswith("file://") for url in b.requests())
+        assert b.evaluate("document.getElementById('summary').textContent").startswith(
+            f"{len(data['segments'])} segments ({count} solids)")
+    middle = (slice(200, 760), slice(300, 980))
+    for name, shot in shots.items():
+        # shaded solids on the background: many colours where the body is
+        assert len(np.unique(shot[middle].reshape(-1, 3), axis=0)) > 500, name
+    # the same body at the same time and view, drawn otherwise: the solids are what is drawn
+    assert changed(shots["solids"][middle], shots["ellipsoids"][middle]) > 0.01
