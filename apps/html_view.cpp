@@ -10,7 +10,7 @@
 
 #include "salto/pose.hpp"
 // by its path from here, so that a test may compile this file without the viewer library
-#include "../web/viewer_assets.hpp"
+#include "viewer_assets.hpp"
 
 namespace salto::cli {
 namespace {

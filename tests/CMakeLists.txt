@@ -23,6 +23,8 @@ file(GLOB SALTO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(t ${SALTO_TESTS})
   salto_test(${t})
 endforeach()
+# the 3D view's page data (apps/html_view.hpp) belong to the command's library
+target_link_libraries(viewer_solids_test PRIVATE salto_app)
 
 # the cross-engine tests need Simbody (Debian libsimbody-dev)
 find_package(Simbody QUIET)

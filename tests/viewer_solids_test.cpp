@@ -14,15 +14,11 @@
 #include <variant>
 #include <vector>
 
+#include "html_view.hpp"
 #include "salto/pose.hpp"
 #include "salto/simulate.hpp"
 #include "support/test_dives.hpp"
 
-// The page writer is compiled into this test: tests/CMakeLists.txt links the tests with the
-// library alone, not with the command's salto_app that holds it. The assets are those of a
-// build without npm (none): DiveViewJson does not use them.
-#include "../apps/html_view.cpp"
-#include "../web/viewer_assets_stub.cpp"
 
 namespace salto {
 namespace {
