@@ -842,6 +842,32 @@ TEST(Biomod, BadModelsAreRefusedWithLineAndKey) {
   }
 }
 
+TEST(Biomod, BadModelFilesAreRefusedNamingTheFile) {
+  struct File {
+    std::string name;
+    int line;
+    std::string key, phrase;
+  };
+  for (const File& f : std::vector<File>{
+           {"negative_mass.bioMod", 13, "segment Thorax: mass", "negative"},
+           {"translations_below_root.bioMod", 13, "segment Arm: translations",
+            "below the root Pelvis"},
+           {"unknown_keyword.bioMod", 7, "segment Pelvis", "did you mean 'inertiamatrix'?"},
+           {"rt_not_a_rotation.bioMod", 15, "segment Leg: rt", "not a rotation"},
+           {"two_free_bodies.bioMod", 10, "segment Ball", "both hang on the world"}}) {
+    const std::string path = SALTO_SOURCE_DIR "/tests/bad/biomod/" + f.name;
+    try {
+      LoadBiomod(path);
+      ADD_FAILURE() << f.name << " accepted";
+    } catch (const DiveFileError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.line(), f.line) << e.what();
+      EXPECT_EQ(e.key(), f.key) << e.what();
+      EXPECT_NE(e.problem().find(f.phrase), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Biomod, UnreadableFilesAreRefused) {
   for (const std::string& path : {std::string(SALTO_SOURCE_DIR "/tests/no_such.bioMod"),
                                   std::string(SALTO_SOURCE_DIR "/tests")}) {

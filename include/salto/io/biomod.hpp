@@ -58,7 +58,8 @@ BiomodBody LoadBiomod(const std::string& path, const BiomodOptions& options = {}
 /// in the same order and the same mass properties in every shape; coordinate names are not
 /// kept (biorbd names degrees of freedom after their segment) and stand as comments. Numbers
 /// are written with the digits of their shortest round-trip form in positional notation, which
-/// biorbd also reads exactly. Throws DiveFileError (key "options") for invalid options.
+/// biorbd also reads exactly. Throws DiveFileError (key "forward" or "left") for invalid
+/// options.
 std::string BiomodText(const BodyModel& body, const std::string& title,
                        const BiomodOptions& options = {});
 
