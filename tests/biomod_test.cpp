@@ -509,6 +509,48 @@ TEST(Biomod, DefaultsOfVersionAndMass) {
   EXPECT_LT((e.segments[1].R_PJ0 - R).norm(), 1e-15);
 }
 
+TEST(Biomod, WorldFixedSegmentsAreLeftOut) {
+  // a bed with a frame on it, and the athlete hanging on the bed with an offset
+  const BiomodBody b = ParseBiomod(R"(version 4
+segment Bed
+  rt 0 0 0 xyz 0 0 -1
+  mass 200
+endsegment
+segment Frame
+  parent Bed
+  mass 50
+  inertia_xxyyzz 1 1 1
+endsegment
+segment Pelvis
+  parent Bed
+  rt 0.3 0 0 xyz 1 2 3
+  translations xyz
+  rotations xyz
+  mass 10
+  com 0 0 0.1
+  inertia_xxyyzz 0.1 0.1 0.1
+endsegment
+segment Thorax
+  parent Pelvis
+  rt 0 0 0 xyz 0 0 0.2
+  rotations x
+  mass 20
+  inertia_xxyyzz 0.2 0.3 0.2
+endsegment
+)",
+                                   "bed.bioMod");
+  const BodyModel model = BodyModel::Build(b.segments);
+  EXPECT_EQ(model.num_segments(), 2);
+  EXPECT_EQ(model.segment(0).name, "Pelvis");
+  EXPECT_EQ(model.total_mass(), 30.0);
+  EXPECT_TRUE(AnyNote(b, "segment Bed (line 2) is fixed to the world"));
+  EXPECT_TRUE(AnyNote(b, "with the segments on it: Frame"));
+  EXPECT_FALSE(AnyNote(b, "Frame, Pelvis"));
+  // the root's own RT is dropped: its centre of mass is where the file puts it in its frame
+  EXPECT_NEAR(AtRest(model, Eigen::VectorXd::Zero(1)).p_BoCm_B.z(), (10 * 0.1 + 20 * 0.2) / 30,
+              kExact);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reflections.
 

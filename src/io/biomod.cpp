@@ -1070,11 +1070,13 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
   auto& notes = body.notes;
   for (int i = 0; i < n; ++i) {
     if (!fixed[i] || (raw[i].parent >= 0 && fixed[raw[i].parent])) continue;
+    // the fixed segments on it (a free body on it is not left out: its RT is dropped)
     std::vector<std::string> below;
     std::vector<int> stack = children[i];
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
+      if (!fixed[c]) continue;
       below.push_back(raw[c].name);
       stack.insert(stack.end(), children[c].begin(), children[c].end());
     }
