@@ -810,11 +810,11 @@ class Reader {
 struct Node {
   int raw = 0;  // its segment in the file (the one with the mass after a merge)
   int parent = -1;
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // R_PJ0
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();      // p_PoSo_P, m
-  double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d R_PJ0 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_PoSo_P = Eigen::Vector3d::Zero();   // m
+  double mass = 0;                                      // kg
+  Eigen::Vector3d p_SoScm_S = Eigen::Vector3d::Zero();  // m
+  Eigen::Matrix3d I_Scm_S = Eigen::Matrix3d::Zero();    // kg m^2
   std::vector<Eigen::Vector3d> axes;
   std::vector<std::string> names;
   bool alive = true;
@@ -939,9 +939,9 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
       const bool reflection = R.determinant() < 0;
       own_flip = parent_flip != reflection;
       if (reflection) reflected.push_back(fmt::format("{} (line {})", r.name, r.line_of("rt")));
-      node.R = (parent_flip ? D : Eigen::Matrix3d::Identity()) * R *
-               (own_flip ? D : Eigen::Matrix3d::Identity());
-      node.p = (parent_flip ? D : Eigen::Matrix3d::Identity()) * r.rt.topRightCorner<3, 1>();
+      node.R_PJ0 = (parent_flip ? D : Eigen::Matrix3d::Identity()) * R *
+                   (own_flip ? D : Eigen::Matrix3d::Identity());
+      node.p_PoSo_P = (parent_flip ? D : Eigen::Matrix3d::Identity()) * r.rt.topRightCorner<3, 1>();
       // D Rot(a, q) D = Rot(-D a, q) for the reflection D
       for (char c : r.rotations) {
         const Eigen::Vector3d a = Eigen::Vector3d::Unit(c - 'x');
@@ -950,13 +950,13 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
       }
     }
     const Eigen::Matrix3d F = own_flip ? D : Eigen::Matrix3d::Identity();
-    node.com = F * r.com;
-    node.inertia = F * r.inertia * F;
+    node.p_SoScm_S = F * r.com;
+    node.I_Scm_S = F * r.inertia * F;
     // into salto's axes
-    node.R = M * node.R * M.transpose();
-    node.p = M * node.p;
-    node.com = M * node.com;
-    node.inertia = M * node.inertia * M.transpose();
+    node.R_PJ0 = M * node.R_PJ0 * M.transpose();
+    node.p_PoSo_P = M * node.p_PoSo_P;
+    node.p_SoScm_S = M * node.p_SoScm_S;
+    node.I_Scm_S = M * node.I_Scm_S * M.transpose();
     for (auto& a : node.axes) a = M * a;
     node_of[i] = static_cast<int>(nodes.size());
     nodes.push_back(std::move(node));
@@ -982,8 +982,8 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
     std::vector<std::string> names;
     for (int c : kids(static_cast<int>(k))) {
       Node& child = nodes[c];
-      child.p = m.p + m.R * child.p;
-      child.R = m.R * child.R;
+      child.p_PoSo_P = m.p_PoSo_P + m.R_PJ0 * child.p_PoSo_P;
+      child.R_PJ0 = m.R_PJ0 * child.R_PJ0;
       child.parent = m.parent;
       names.push_back(raw[child.raw].name);
     }
@@ -1008,11 +1008,11 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
                " child segments; salto merges a massless joint segment into its only child");
     Node& child = nodes[c[0]];
     const RawSegment& rc = raw[child.raw];
-    if (child.p != Eigen::Vector3d::Zero())
+    if (child.p_PoSo_P != Eigen::Vector3d::Zero())
       fail(line, r.key("rotations"),
            "has mass 0 and rotations, and its child " + rc.name +
-               " is offset from it (RT translation " + Shortest(child.p.x()) + " " +
-               Shortest(child.p.y()) + " " + Shortest(child.p.z()) +
+               " is offset from it (RT translation " + Shortest(child.p_PoSo_P.x()) + " " +
+               Shortest(child.p_PoSo_P.y()) + " " + Shortest(child.p_PoSo_P.z()) +
                " in salto's axes); salto merges a massless joint segment only into a child at "
                "its joint centre");
     if (m.axes.size() + child.axes.size() > 3)
@@ -1022,14 +1022,14 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
                "; merged they would make a joint of more than 3 coordinates");
     // R_M Rot(a_M, q_M) R_C Rot(a_C, q_C) = R_M R_C Rot(R_C^T a_M, q_M) Rot(a_C, q_C)
     std::vector<Eigen::Vector3d> axes;
-    for (const auto& a : m.axes) axes.push_back(child.R.transpose() * a);
+    for (const auto& a : m.axes) axes.push_back(child.R_PJ0.transpose() * a);
     axes.insert(axes.end(), child.axes.begin(), child.axes.end());
     std::vector<std::string> names = m.names;
     names.insert(names.end(), child.names.begin(), child.names.end());
     child.axes = axes;
     child.names = names;
-    child.R = m.R * child.R;
-    child.p = m.p;
+    child.R_PJ0 = m.R_PJ0 * child.R_PJ0;
+    child.p_PoSo_P = m.p_PoSo_P;
     child.parent = m.parent;
     m.alive = false;
     merged.push_back(r.name + " into " + rc.name);
@@ -1044,10 +1044,10 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
     s.name = raw[node.raw].name;
     s.parent = node.parent < 0 ? "" : raw[nodes[node.parent].raw].name;
     s.mass = node.mass;
-    s.p_SoScm_S = node.com;
-    s.I_Scm_S = node.inertia;
-    s.p_PoSo_P = node.p;
-    s.R_PJ0 = node.R;
+    s.p_SoScm_S = node.p_SoScm_S;
+    s.I_Scm_S = node.I_Scm_S;
+    s.p_PoSo_P = node.p_PoSo_P;
+    s.R_PJ0 = node.R_PJ0;
     for (size_t j = 0; j < node.axes.size(); ++j)
       s.coordinates.push_back({node.names[j], node.axes[j]});
     body.segments.push_back(std::move(s));
@@ -1088,7 +1088,8 @@ BiomodBody Convert(const RawModel& model, const std::string& file, const Eigen::
   {
     const RawSegment& r = raw[root];
     std::vector<std::string> dofs;
-    for (int s : chain) dofs.push_back(DofNames(raw[s]));
+    for (int s : chain)
+      if (raw[s].dofs() > 0) dofs.push_back(DofNames(raw[s]));
     notes.push_back("segment " + r.name + " (line " + std::to_string(r.line) +
                     ") is salto's root, frame B: the free flight's degrees of freedom in the "
                     "model (" +
