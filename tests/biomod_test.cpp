@@ -942,14 +942,20 @@ void ExpectRoundTrip(const BodyModel& body, const BiomodOptions& options, std::m
   std::uniform_real_distribution<double> angle(-kAngleRange, kAngleRange);
   for (int trial = 0; trial < 8; ++trial) {
     Eigen::VectorXd q(body.num_coordinates()), qdot(body.num_coordinates());
-    for (int c = 0; c < body.num_coordinates(); ++c) q(c) = angle(rng), qdot(c) = angle(rng);
+    double rate = 0;  // |qdot|, summed here: GCC 12 misreads Eigen's AVX-512 reduction
+    for (int c = 0; c < body.num_coordinates(); ++c) {
+      q(c) = angle(rng), qdot(c) = angle(rng);
+      rate += qdot(c) * qdot(c);
+    }
+    rate = std::sqrt(rate);
     if (trial == 0) q.setZero();
     const MassProperties a = At(body, q, qdot), b = At(again, q, qdot);
     const double scale = a.I_Cm_B.norm();
     EXPECT_NEAR(a.mass, b.mass, kMassTolerance * a.mass);
     EXPECT_LT((a.p_BoCm_B - b.p_BoCm_B).norm(), kExact);
     EXPECT_LT((a.I_Cm_B - b.I_Cm_B).norm(), kExact * scale) << a.I_Cm_B << "\n" << b.I_Cm_B;
-    EXPECT_LT((a.A_B - b.A_B).norm(), kExact * scale * (1 + qdot.norm())) << trial;
+    const Eigen::Vector3d dA = a.A_B - b.A_B;
+    EXPECT_LT(dA.norm(), kExact * scale * (1 + rate)) << trial;
   }
 }
 
