@@ -36,7 +36,7 @@ struct SemiEllipsoid {
 /// One solid placed in a segment S: its frame F has orientation R_SF and origin p_SoFo_S in S.
 struct PlacedSolid {
   std::string name;  ///< Yeadon's label: "s0".."s7", "a0".."a6", "b0".., "j0".."j8", "k0"..
-  int segment = 0;   ///< index of its segment in the BodyModel (parents-first order)
+  int segment = 0;   ///< index of its segment: in a Dive, the BodyModel's (parents-first)
   Eigen::Matrix3d R_SF = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_SoFo_S = Eigen::Vector3d::Zero();  ///< m
   std::variant<StadiumSolid, SemiEllipsoid> shape;

@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include "salto/io/biomod.hpp"
+#include "salto/io/yeadon_file.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
 
@@ -216,6 +218,17 @@ class Reader {
     return n.Scalar();
   }
 
+  bool Bool(const YAML::Node& n, const std::string& key) const {
+    bool b = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+      Fail(n, key, "found " + Describe(n) + "; expected true or false");
+    return b;
+  }
+
+  // What loading noticed and the user should hear (a replaced stadium, a left-out segment).
+  void Note(std::string note) const { notes_.push_back(std::move(note)); }
+  std::vector<std::string> TakeNotes() const { return std::move(notes_); }
+
   std::vector<double> Numbers(const YAML::Node& n, const std::string& key, size_t min, size_t max,
                               const std::string& what) const {
     if (!n.IsSequence() || n.size() < min || n.size() > max)
@@ -266,6 +279,14 @@ class Reader {
  private:
   std::string file_, folder_;
   mutable std::map<std::string, int> key_lines_;  // dotted key -> line of the key
+  mutable std::vector<std::string> notes_;
+};
+
+// A body read from a file of another format: its segments, solids (Yeadon) and notes.
+struct BodyFromFile {
+  std::vector<SegmentSpec> segments;
+  std::vector<PlacedSolid> solids;
+  std::vector<std::string> notes;
 };
 
 Eigen::Matrix3d InertiaFrom(const std::vector<double>& v) {
@@ -369,6 +390,71 @@ std::vector<SegmentSpec> ReadPreset(const Reader& rd, const YAML::Node& body) {
   }
   rd.Fail(body["preset"], "body.preset",
           "found '" + preset + "'; expected 'one_arm_diver' or 'human'");
+}
+
+// Solids name their segment by its place in the specs; the model orders segments parents-first.
+void IndexSolidsByModel(const BodyModel& model, std::vector<PlacedSolid>* solids) {
+  std::vector<int> model_index(model.num_segments());
+  for (int i = 0; i < model.num_segments(); ++i) model_index[model.segment(i).spec_index] = i;
+  for (PlacedSolid& s : *solids) s.segment = model_index.at(s.segment);
+}
+
+// A body file a dive file names (`yeadon: FILE`, `biomod: FILE`), relative to its folder.
+std::string BodyFilePath(const Reader& rd, const YAML::Node& n, const std::string& key) {
+  namespace fs = std::filesystem;
+  const std::string relative = rd.String(n, key);
+  if (relative.empty()) rd.Fail(n, key, "found an empty path; expected a file name");
+  return (fs::path(relative).is_absolute() ? fs::path(relative) : fs::path(rd.folder()) / relative)
+      .string();
+}
+
+// body: {yeadon: FILE, density: dempster|chandler|clauser, mass_kg: M, symmetric: true|false}
+BodyFromFile ReadYeadon(const Reader& rd, const YAML::Node& body) {
+  rd.ExpectMap(body, "body", {"yeadon", "density", "mass_kg", "symmetric"});
+  yeadon::Options o;
+  if (body["density"].IsDefined()) {
+    const std::string d = rd.String(body["density"], "body.density");
+    if (d == "dempster")
+      o.density = yeadon::DensitySet::kDempster;
+    else if (d == "chandler")
+      o.density = yeadon::DensitySet::kChandler;
+    else if (d == "clauser")
+      o.density = yeadon::DensitySet::kClauser;
+    else
+      rd.Fail(body["density"], "body.density",
+              "found '" + d + "'; expected 'dempster', 'chandler' or 'clauser'");
+  }
+  if (body["mass_kg"].IsDefined()) {
+    const double m = rd.Number(body["mass_kg"], "body.mass_kg", "a mass in kg");
+    if (!(m >= 10 && m <= 300))
+      rd.Fail(body["mass_kg"], "body.mass_kg",
+              "found " + Shortest(m) + " kg; expected a mass from 10 to 300 kg");
+    o.mass_kg = m;
+  }
+  if (body["symmetric"].IsDefined()) o.symmetric = rd.Bool(body["symmetric"], "body.symmetric");
+  yeadon::Body b = LoadYeadonBody(BodyFilePath(rd, body["yeadon"], "body.yeadon"), o);
+  return {std::move(b.segments), std::move(b.solids), std::move(b.warnings)};
+}
+
+// body: {biomod: FILE, forward: AXIS, left: AXIS}
+BodyFromFile ReadBiomodBody(const Reader& rd, const YAML::Node& body) {
+  rd.ExpectMap(body, "body", {"biomod", "forward", "left"});
+  BiomodOptions o;
+  if (body["forward"].IsDefined()) o.forward = rd.String(body["forward"], "body.forward");
+  if (body["left"].IsDefined()) o.left = rd.String(body["left"], "body.left");
+  for (const char* axis : {"forward", "left"}) {
+    const std::string v = axis[0] == 'f' ? o.forward : o.left;
+    static const std::set<std::string> kAxes = {"x", "-x", "y", "-y", "z", "-z"};
+    if (!kAxes.count(v))
+      rd.Fail(body[axis], std::string("body.") + axis,
+              "found '" + v + "'; expected one of x, -x, y, -y, z, -z (an axis of the model)");
+  }
+  if (o.forward.back() == o.left.back())
+    rd.Fail(body["left"], "body.left",
+            "'" + o.left + "' is along the forward axis '" + o.forward +
+                "'; expected a perpendicular axis of the model");
+  BiomodBody b = LoadBiomod(BodyFilePath(rd, body["biomod"], "body.biomod"), o);
+  return {std::move(b.segments), {}, std::move(b.notes)};
 }
 
 // Measured angles from a CSV file: a header row naming the columns, then numbers; '#' starts a
@@ -597,17 +683,32 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
   // body
   const YAML::Node body = rd.Require(root, "", "body");
   if (!body.IsMap())
-    rd.Fail(body, "body", "found " + Describe(body) + "; expected 'segments' or 'preset'");
+    rd.Fail(body, "body",
+            "found " + Describe(body) + "; expected 'segments', 'preset', 'yeadon' or 'biomod'");
   std::vector<SegmentSpec> specs;
+  std::vector<PlacedSolid> solids;
   const YAML::Node segments = body["segments"];
-  if (body["preset"].IsDefined()) {
-    if (segments.IsDefined())
-      rd.Fail(segments, "body.segments", "give either 'segments' or 'preset', not both");
+  const char* const kSources[] = {"segments", "preset", "yeadon", "biomod"};
+  std::string source;
+  for (const char* k : kSources) {
+    if (!body[k].IsDefined()) continue;
+    if (!source.empty())
+      rd.Fail(body[k], std::string("body.") + k,
+              "give one of 'segments', 'preset', 'yeadon' or 'biomod', not both '" + source +
+                  "' and '" + k + "'");
+    source = k;
+  }
+  if (source == "preset") {
     specs = ReadPreset(rd, body);
+  } else if (source == "yeadon" || source == "biomod") {
+    BodyFromFile b = source == "yeadon" ? ReadYeadon(rd, body) : ReadBiomodBody(rd, body);
+    specs = std::move(b.segments);
+    solids = std::move(b.solids);
+    for (std::string& note : b.notes) rd.Note(std::move(note));
   } else {
     rd.ExpectMap(body, "body", {"segments"});
     if (!segments.IsDefined())
-      rd.Fail(body, "body.segments", "missing; give 'segments' or 'preset'");
+      rd.Fail(body, "body.segments", "missing; give 'segments', 'preset', 'yeadon' or 'biomod'");
     if (!segments.IsSequence() || segments.size() == 0 ||
         segments.size() > static_cast<size_t>(kMaxSegments))
       rd.Fail(segments, "body.segments",
@@ -624,6 +725,7 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
     const std::string key = Reader::Index("body.segments", e.segment()) + "." + e.field();
     rd.Fail(NodeAt(segments[e.segment()], e.field()), key, e.what());
   }
+  IndexSolidsByModel(*model, &solids);
 
   // motion
   std::vector<CoordinateMotionSpec> motions;
@@ -692,7 +794,7 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
   rd.ExpectMap(takeoff, "takeoff", {"angular_momentum"});
   const Eigen::Vector3d L0 = rd.Vector3(rd.Require(takeoff, "takeoff", "angular_momentum"),
                                         "takeoff.angular_momentum", "kg m^2/s, body frame");
-  return Dive{name, std::move(*model), std::move(*built), L0, duration, {}};
+  return Dive{name, std::move(*model), std::move(*built), L0, duration, std::move(solids)};
 }
 
 }  // namespace
@@ -706,7 +808,8 @@ DiveFileError::DiveFileError(std::string file, int line, std::string key, std::s
       problem_(Printable(problem, 1024)),
       line_(line) {}
 
-Dive ParseDive(const std::string& text, const std::string& name, const std::string& folder) {
+Dive ParseDive(const std::string& text, const std::string& name, const std::string& folder,
+               std::vector<std::string>* notes) {
   const Reader rd(name, folder);
   // yaml-cpp marks some errors with no position (line -1): those point at line 1
   auto line_of = [](const YAML::Mark& mark) { return std::max(mark.line + 1, 1); };
@@ -738,7 +841,9 @@ Dive ParseDive(const std::string& text, const std::string& name, const std::stri
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   try {
-    return ReadDive(rd, root);
+    Dive dive = ReadDive(rd, root);
+    if (notes) *notes = rd.TakeNotes();
+    return dive;
   } catch (const YAML::Exception& e) {
     throw DiveFileError(name, line_of(e.mark), "(structure)", e.msg);
   }
@@ -764,15 +869,54 @@ std::string ReadBounded(std::istream& in, const std::string& name) {
 
 }  // namespace
 
-Dive LoadDiveFile(const std::string& path) {
-  if (path == "-") return ParseDive(ReadBounded(std::cin, "<stdin>"), "<stdin>", ".");
+namespace {
+
+std::string ReadWhole(const std::string& path) {
   std::error_code ec;
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path, ec))
     throw DiveFileError(path, 0, "(file)", "cannot read this file");
-  const std::string text = ReadBounded(in, path);
+  return ReadBounded(in, path);
+}
+
+std::string FolderOf(const std::string& path) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  return ParseDive(text, path, folder.empty() ? "." : folder);
+  return folder.empty() ? "." : folder;
+}
+
+}  // namespace
+
+Dive LoadDiveFile(const std::string& path, std::vector<std::string>* notes) {
+  if (path == "-") return ParseDive(ReadBounded(std::cin, "<stdin>"), "<stdin>", ".", notes);
+  return ParseDive(ReadWhole(path), path, FolderOf(path), notes);
+}
+
+Dive LoadBodyFile(const std::string& path, std::vector<std::string>* notes) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  BodyFromFile b;
+  if (extension == ".biomod") {
+    BiomodBody m = LoadBiomod(path);
+    b = {std::move(m.segments), {}, std::move(m.notes)};
+  } else {
+    const std::string text = path == "-" ? ReadBounded(std::cin, "<stdin>") : ReadWhole(path);
+    // a Yeadon measurement file is YAML too: it is told apart by its required conversion factor
+    if (text.find("measurementconversionfactor") == std::string::npos)
+      return ParseDive(text, path == "-" ? "<stdin>" : path, FolderOf(path), notes);
+    yeadon::Body y = LoadYeadonBody(path, yeadon::Options());
+    b = {std::move(y.segments), std::move(y.solids), std::move(y.warnings)};
+  }
+  try {
+    BodyModel model = BodyModel::Build(b.segments);
+    IndexSolidsByModel(model, &b.solids);
+    Motion motion = Motion::Rigid(model);
+    if (notes) *notes = std::move(b.notes);
+    return Dive{"body", std::move(model),   std::move(motion), Eigen::Vector3d::Zero(),
+                0,      std::move(b.solids)};
+  } catch (const ModelError& e) {
+    throw DiveFileError(path, 1, "body", e.what());
+  }
 }
 
 namespace {
@@ -797,13 +941,20 @@ const char* ProfileName(Profile p) {
 
 }  // namespace
 
-std::string CanonicalDiveYaml(const Dive& dive) {
+std::string CanonicalDiveYaml(const Dive& dive, const std::string& body_file) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << dive.name;
-  out << YAML::Key << "body" << YAML::Value << YAML::BeginMap << YAML::Key << "segments"
-      << YAML::Value << YAML::BeginSeq;
-  for (const SegmentSpec& s : dive.body.ToSpecs()) {
+  out << YAML::Key << "body" << YAML::Value << YAML::BeginMap;
+  std::string extension = std::filesystem::path(body_file).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (!body_file.empty())
+    out << YAML::Key << (extension == ".biomod" ? "biomod" : "yeadon") << YAML::Value << body_file;
+  else
+    out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+  for (const SegmentSpec& s :
+       body_file.empty() ? dive.body.ToSpecs() : std::vector<SegmentSpec>()) {
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << s.name;
     if (!s.parent.empty()) out << YAML::Key << "parent" << YAML::Value << s.parent;
@@ -841,7 +992,8 @@ std::string CanonicalDiveYaml(const Dive& dive) {
     }
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  if (body_file.empty()) out << YAML::EndSeq;
+  out << YAML::EndMap;
   if (!dive.motion.specs().empty()) {
     out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
     for (const CoordinateMotionSpec& m : dive.motion.specs()) {

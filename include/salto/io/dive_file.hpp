@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "salto/dive.hpp"
 
@@ -25,17 +26,29 @@ class DiveFileError : public std::runtime_error {
   int line_;
 };
 
-/// Loads and validates the dive file at `path` ("-" reads standard input). Measured-angle CSV
-/// files it names are read relative to the dive file's folder. Throws DiveFileError; never
-/// returns a partly loaded dive.
-Dive LoadDiveFile(const std::string& path);
+/// Loads and validates the dive file at `path` ("-" reads standard input). Files it names
+/// (measured-angle CSV, a Yeadon measurement file, a .bioMod model) are read relative to the
+/// dive file's folder. Throws DiveFileError (naming whichever file is at fault); never returns
+/// a partly loaded dive. What loading noticed and changed (a stadium the measurements could not
+/// form, a segment of a .bioMod left out) goes to `notes`, one line each, when given.
+Dive LoadDiveFile(const std::string& path, std::vector<std::string>* notes = nullptr);
 
-/// Parses dive-file text; `name` labels messages and `folder` resolves CSV paths.
-Dive ParseDive(const std::string& text, const std::string& name, const std::string& folder = ".");
+/// Parses dive-file text; `name` labels messages and `folder` resolves the files it names.
+Dive ParseDive(const std::string& text, const std::string& name, const std::string& folder = ".",
+               std::vector<std::string>* notes = nullptr);
+
+/// A body on its own or in a dive: a .bioMod model (by its extension, default axes), a Yeadon
+/// measurement file (a YAML file with `measurementconversionfactor`, default options) or a dive
+/// file. A bare body comes as a Dive with no motion, zero momentum and zero duration: for
+/// looking at (salto body) and exporting, not for simulating.
+Dive LoadBodyFile(const std::string& path, std::vector<std::string>* notes = nullptr);
 
 /// The canonical dive file of `dive`: presets expanded into explicit segments, measured angles
 /// inline, angles in radians, every number in its shortest round-trip decimal form. Loading it
-/// gives the same dive, up to the last bit of re-normalised axes and offset rotations.
-std::string CanonicalDiveYaml(const Dive& dive);
+/// gives the same dive, up to the last bit of re-normalised axes and offset rotations. With
+/// `body_file`, the body is written as a reference to the file it was read from with its default
+/// options (`body: {biomod: FILE}` for a .bioMod, else `body: {yeadon: FILE}`), FILE as given:
+/// relative to the folder of the file the text is written to.
+std::string CanonicalDiveYaml(const Dive& dive, const std::string& body_file = "");
 
 }  // namespace salto::io
