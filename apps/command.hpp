@@ -32,6 +32,7 @@ void RegisterDesign(CLI::App& app, std::vector<Command>* commands);
 void RegisterScan(CLI::App& app, std::vector<Command>* commands);
 void RegisterReport(CLI::App& app, std::vector<Command>* commands);
 void RegisterBench(CLI::App& app, std::vector<Command>* commands);
+void RegisterBody(CLI::App& app, std::vector<Command>* commands);
 
 /// Adds --rtol (1e-15 .. 1e-2) and --integrator (a name of salto::Integrators(), listed in the
 /// help) to a command that simulates, with SimulateOptions' defaults (integrator_options.cpp).

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -34,8 +35,9 @@ struct BodyArgs {
 
 void AddBodyOptions(CLI::App* app, BodyArgs* a, bool body_required) {
   auto* body = app->add_option("--body", a->body,
-                               "one_arm_diver, human, or a dive file whose body is used (then "
-                               "--move is required)");
+                               "one_arm_diver, human, or a file whose body is used: a dive file, "
+                               "a .bioMod model or a Yeadon measurement file (then --move is "
+                               "required)");
   if (body_required) body->required();
   app->add_option("--move", a->moves,
                   "the twist-starting move of one coordinate, COORD:FROM_DEG:TO_DEG (repeat for "
@@ -75,6 +77,7 @@ struct Resolved {
   std::unique_ptr<BodyModel> body;
   design::Technique technique;
   std::string description;  // for the report and the file's comment
+  std::string body_file;    // a body file on its own (Yeadon, .bioMod): the design refers to it
 };
 
 std::string DescribeTechnique(const design::Technique& t) {
@@ -107,12 +110,15 @@ Resolved Resolve(const BodyArgs& a) {
     r.body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
     base = design::HumanTechnique(a.move_time);
   } else {
-    dive.emplace(io::LoadDiveFile(a.body));
+    std::vector<std::string> notes;
+    dive.emplace(io::LoadBodyFile(a.body, &notes));
+    for (const std::string& n : notes) std::cerr << "salto: note: " << n << "\n";
+    if (dive->duration == 0) r.body_file = a.body;
     if (moves.empty())
-      throw BadInput(fmt::format(
-          "--body {}: a body from a dive file needs its twist-starting move: give --move "
-          "COORD:FROM_DEG:TO_DEG",
-          a.body));
+      throw BadInput(
+          fmt::format("--body {}: a body from a file needs its twist-starting move: give --move "
+                      "COORD:FROM_DEG:TO_DEG",
+                      a.body));
     r.body = std::make_unique<BodyModel>(dive->body);
   }
   const Profile profile = a.profile == "quintic"  ? Profile::kQuintic
@@ -196,7 +202,13 @@ int RunDesign(const DesignArgs& a) {
       "# Checked with salto simulate: {}.\n",
       command, a.somersaults, a.twists, a.twists == 1 ? "" : "s", a.flight_time, r.description, d.l,
       stages, d.return_adjusted ? " (tau4 adjusted)" : "", check);
-  WriteWhole(a.out, header + io::CanonicalDiveYaml(d.dive));
+  // a body file is named as seen from the written file's folder
+  namespace fs = std::filesystem;
+  const std::string body_file =
+      r.body_file.empty()
+          ? ""
+          : fs::relative(fs::absolute(r.body_file), fs::absolute(a.out).parent_path()).string();
+  WriteWhole(a.out, header + io::CanonicalDiveYaml(d.dive, body_file));
   if (a.quiet) return kSuccess;
   std::cout << fmt::format(
       "designed dive: {} somersaults, {} twist{}, flight {} s\n"

@@ -21,6 +21,7 @@ void BuildApp(CLI::App& app, std::vector<Command>* registered) {
   RegisterScan(app, &commands);
   RegisterReport(app, &commands);
   RegisterBench(app, &commands);
+  RegisterBody(app, &commands);
 }
 
 int RunApp(int argc, char** argv) {
