@@ -30,6 +30,10 @@ salto_fuzzer(dive_file_fuzzer)
 target_compile_definitions(dive_file_fuzzer PRIVATE
   SALTO_FUZZ_CSV_DIR="${CMAKE_CURRENT_BINARY_DIR}/csv")
 
+# the body readers: .bioMod models and Yeadon measurement files
+salto_fuzzer(biomod_fuzzer)
+salto_fuzzer(yeadon_file_fuzzer)
+
 # the salto command's own parser: salto_app (apps/app.hpp), instrumented like the library
 salto_fuzzer(command_line_fuzzer)
 target_link_libraries(command_line_fuzzer PRIVATE salto_app nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs both libFuzzer targets of a SALTO_FUZZ build, one after the other, each for SECONDS.
+# Runs the libFuzzer targets of a SALTO_FUZZ build, one after the other, each for SECONDS.
 #   fuzz/run.sh BUILD_DIR SECONDS
 # The corpus grows in BUILD_DIR/corpus/<target>/ (kept between runs); the seeds are read from
 # examples/, tests/bad/, tests/data/ and fuzz/command_line_seeds/. A crash, a sanitizer report,
@@ -35,3 +35,5 @@ run() {
 
 run dive_file_fuzzer 16384 -dict=fuzz/dive_file.dict examples tests/bad tests/data
 run command_line_fuzzer 512 fuzz/command_line_seeds
+run biomod_fuzzer 65536 examples/bodies tests/bad/biomod
+run yeadon_file_fuzzer 16384 examples/bodies tests/bad/yeadon
