@@ -42,3 +42,19 @@ if(Simbody_FOUND)
 else()
   message(WARNING "Simbody not found: the cross-engine tests are not built")
 endif()
+
+# the installed CMake package and the pip-installed Python package, used from outside the tree
+# (tests/package_test.sh); not in a sanitizer build, whose libraries need the sanitizer runtime
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  if(SALTO_INSTALL)
+    add_test(NAME package_cmake COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh cmake
+             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:salto_cli> ${CMAKE_COMMAND}
+             ${PROJECT_VERSION})
+  endif()
+  if(SALTO_BUILD_PYTHON)
+    add_test(NAME package_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh python
+             ${PROJECT_SOURCE_DIR} $<TARGET_FILE:salto_cli> ${PROJECT_VERSION})
+    # it compiles the library and the module afresh, on two cores
+    set_tests_properties(package_python PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1800)
+  endif()
+endif()
