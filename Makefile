@@ -1,8 +1,11 @@
-# salto: the two set-up commands of the README. Both install what is missing (Debian packages),
-# configure and build; `demo` runs the default dive, `test` runs every test.
+# salto: the set-up commands of the README. Each installs what is missing (Debian packages),
+# configures and builds what it needs: `build` the salto command, `demo` the command and the
+# Python module and runs the default dive, `test` everything and runs every test.
 BUILD ?= build
 JOBS ?= 2
 SALTO := $(BUILD)/apps/salto
+# the version, from project(salto VERSION ...) in CMakeLists.txt
+VERSION := $(shell sed -n 's/^project(salto VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
 
 # the sanitizer build (CMakePresets.json, preset asan): clang with ASan + UBSan, which holds the
 # libFuzzer targets too, so that the fuzzers and the sanitized suite share one build
@@ -10,30 +13,46 @@ SAN_BUILD := build-asan
 FUZZ_SECONDS ?= 600
 FUZZ_SMOKE_SECONDS ?= 20
 
-.PHONY: deps build demo test bench perf clean fuzz-build fuzz fuzz-smoke test-sanitize
+.PHONY: deps configure build demo test bench perf docs clean fuzz-build fuzz fuzz-smoke test-sanitize
 
 deps:
 	@bash scripts/install-deps.sh
 
-build: deps
+configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
-	cmake --build $(BUILD) -j $(JOBS)
 
-# installs the salto command and the Python module under /usr/local, then runs the default dive
-demo: build
+# the salto command and the libraries it links
+build: configure
+	cmake --build $(BUILD) -j $(JOBS) --target salto_cli
+
+# installs the salto command, the library's CMake package and the Python module under
+# /usr/local, then runs the default dive
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target salto_cli _salto
 	cmake --install $(BUILD) > /dev/null
 	$(SALTO) simulate examples/default.yaml
 
-test: build
+# everything: the tests, the benchmarks, the installed package's tests (tests/package_test.sh)
+test: configure
+	cmake --build $(BUILD) -j $(JOBS)
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 	$(MAKE) --no-print-directory fuzz-smoke
 
-bench: build
+bench: configure
+	cmake --build $(BUILD) -j $(JOBS) --target salto_bench
 	$(BUILD)/bench/salto_bench
 
 # measures everything docs/performance.md shows and rewrites it with its figure (a few minutes)
-perf: build
+perf: configure
+	cmake --build $(BUILD) -j $(JOBS) --target salto_cli salto_bench salto_simbody_bench
 	/usr/bin/python3 scripts/performance.py --build $(BUILD)
+
+# the API reference from the public headers: $(BUILD)/docs/html/index.html; Doxygen's warnings
+# (undocumented declarations) in $(BUILD)/docs/warnings.log
+docs: deps
+	mkdir -p $(BUILD)/docs
+	SALTO_VERSION=$(VERSION) SALTO_DOCS_DIR=$(BUILD)/docs doxygen Doxyfile
+	@echo "salto: $(BUILD)/docs/html/index.html, $$(grep -c 'warning:' $(BUILD)/docs/warnings.log) warnings in $(BUILD)/docs/warnings.log"
 
 clean:
 	rm -rf $(BUILD)
