@@ -684,6 +684,9 @@ TEST(YeadonBody, RejectsMeasurementsThatMakeNoBody) {
   Measurements no_mass = Load("male1");
   no_mass.total_mass_kg = -3;
   ExpectMeasurementError(no_mass, "totalmass", "(0, 1e4]");
+  Options no_set;
+  no_set.density = static_cast<DensitySet>(3);
+  EXPECT_THROW(Build(Load("male1"), no_set), std::invalid_argument);
   Options bad;
   bad.mass_kg = 0;
   EXPECT_THROW(Build(Load("male1"), bad), std::invalid_argument);

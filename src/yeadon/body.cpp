@@ -520,6 +520,9 @@ const std::array<std::string_view, 95>& MeasurementNames() { return kMeasurement
 const std::array<std::string_view, 21>& ConfigurationNames() { return kConfigurationNames; }
 
 Body Build(const Measurements& measurements, const Options& options) {
+  const int set = static_cast<int>(options.density);
+  if (set < 0 || set > 2)
+    throw std::invalid_argument("yeadon::Options::density is not one of the three DensitySets");
   if (options.mass_kg &&
       !(std::isfinite(*options.mass_kg) && *options.mass_kg > 0 && *options.mass_kg <= kMaxMassKg))
     throw std::invalid_argument(fmt::format(
@@ -545,7 +548,7 @@ Body Build(const Measurements& measurements, const Options& options) {
 
   // densities: the set's, scaled per model (the package multiplies a table shared by every
   // later model in place) by measured / model mass when a mass is given
-  const double* density = kDensity[static_cast<int>(options.density)];
+  const double* density = kDensity[set];
   double scale = 1;
   const std::optional<double> target =
       options.mass_kg ? options.mass_kg : measurements.total_mass_kg;

@@ -94,7 +94,8 @@ const std::array<std::string_view, 21>& ConfigurationNames();
 /// MeasurementError for the first fault. A level whose perimeter and width (or depth) admit no
 /// stadium is replaced by a circle as the yeadon package does (docs/bodies-yeadon.md) and noted
 /// in Body::warnings; a flat stadium (radius exactly 0), which the package rejects, throws.
-/// Throws std::invalid_argument for Options::mass_kg outside (0, 1e4].
+/// Throws std::invalid_argument for Options::mass_kg outside (0, 1e4] or a density that is not a
+/// DensitySet.
 ///
 /// Coordinates (rad), Yeadon's joint variables with his names and senses, about his body-fixed
 /// x, y, z in that order, which are salto's +y, -x, +z:
