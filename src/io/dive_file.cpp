@@ -325,13 +325,24 @@ SegmentSpec ReadSegment(const Reader& rd, const YAML::Node& n, const std::string
   if (j["rotation"].IsDefined()) {
     const YAML::Node r = j["rotation"];
     const std::string rk = jk + ".rotation";
-    rd.ExpectMap(r, rk, {"axis", "angle_deg", "angle"});
-    const Eigen::Vector3d axis = rd.Vector3(rd.Require(r, rk, "axis"), rk + ".axis", "a direction");
-    if (!(axis.norm() > 1e-12))
-      rd.Fail(r["axis"], rk + ".axis", "found a zero vector; expected a non-zero axis");
-    double angle = 0;
-    rd.Angle(r, rk, "angle", &angle, true);
-    s.R_PJ0 = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+    rd.ExpectMap(r, rk, {"axis", "angle_deg", "angle", "matrix"});
+    if (r["matrix"].IsDefined()) {
+      // the canonical form of a rotation that an axis and an angle would not give back exactly
+      for (const char* k : {"axis", "angle_deg", "angle"})
+        if (r[k].IsDefined())
+          rd.Fail(r[k], rk + "." + k, "give either 'matrix' or 'axis' and an angle, not both");
+      const auto m = rd.Numbers(r["matrix"], rk + ".matrix", 9, 9,
+                                "a list of 9 numbers (the rotation matrix, row by row)");
+      for (int i = 0; i < 9; ++i) s.R_PJ0(i / 3, i % 3) = m[i];
+    } else {
+      const Eigen::Vector3d axis =
+          rd.Vector3(rd.Require(r, rk, "axis"), rk + ".axis", "a direction");
+      if (!(axis.norm() > 1e-12))
+        rd.Fail(r["axis"], rk + ".axis", "found a zero vector; expected a non-zero axis");
+      double angle = 0;
+      rd.Angle(r, rk, "angle", &angle, true);
+      s.R_PJ0 = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+    }
   }
   if (j["coordinates"].IsDefined()) {
     const YAML::Node cs = j["coordinates"];
@@ -688,12 +699,14 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
   std::vector<SegmentSpec> specs;
   std::vector<PlacedSolid> solids;
   const YAML::Node segments = body["segments"];
-  const char* const kSources[] = {"segments", "preset", "yeadon", "biomod"};
+  // one source of segments; a second one is reported where it stands in the file
+  static const std::set<std::string> kSources = {"segments", "preset", "yeadon", "biomod"};
   std::string source;
-  for (const char* k : kSources) {
-    if (!body[k].IsDefined()) continue;
+  for (auto it = body.begin(); it != body.end(); ++it) {
+    if (!it->first.IsScalar() || !kSources.count(it->first.Scalar())) continue;
+    const std::string k = it->first.Scalar();
     if (!source.empty())
-      rd.Fail(body[k], std::string("body.") + k,
+      rd.Fail(it->second, "body." + k,
               "give one of 'segments', 'preset', 'yeadon' or 'biomod', not both '" + source +
                   "' and '" + k + "'");
     source = k;
@@ -904,7 +917,7 @@ Dive LoadBodyFile(const std::string& path, std::vector<std::string>* notes) {
     // a Yeadon measurement file is YAML too: it is told apart by its required conversion factor
     if (text.find("measurementconversionfactor") == std::string::npos)
       return ParseDive(text, path == "-" ? "<stdin>" : path, FolderOf(path), notes);
-    yeadon::Body y = LoadYeadonBody(path, yeadon::Options());
+    yeadon::Body y = ParseYeadonBody(text, path == "-" ? "<stdin>" : path, yeadon::Options());
     b = {std::move(y.segments), std::move(y.solids), std::move(y.warnings)};
   }
   try {
@@ -972,11 +985,22 @@ std::string CanonicalDiveYaml(const Dive& dive, const std::string& body_file) {
       out << YAML::Key << "origin" << YAML::Value;
       EmitNumbers(out, {s.p_PoSo_P.x(), s.p_PoSo_P.y(), s.p_PoSo_P.z()});
       const Eigen::AngleAxisd aa(s.R_PJ0);
-      if (aa.angle() != 0) {
+      // an axis and an angle where they give the offset back bit for bit (as the reader forms
+      // it), else the matrix itself
+      const Eigen::Matrix3d again =
+          Eigen::AngleAxisd(aa.angle(), aa.axis().normalized()).toRotationMatrix();
+      if (aa.angle() != 0 && again == s.R_PJ0) {
         out << YAML::Key << "rotation" << YAML::Value << YAML::Flow << YAML::BeginMap;
         out << YAML::Key << "axis" << YAML::Value;
         EmitNumbers(out, {aa.axis().x(), aa.axis().y(), aa.axis().z()});
         out << YAML::Key << "angle" << YAML::Value << Shortest(aa.angle()) << YAML::EndMap;
+      } else if (s.R_PJ0 != Eigen::Matrix3d::Identity()) {
+        const Eigen::Matrix3d& R = s.R_PJ0;
+        out << YAML::Key << "rotation" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        out << YAML::Key << "matrix" << YAML::Value;
+        EmitNumbers(
+            out, {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+        out << YAML::EndMap;
       }
       if (!s.coordinates.empty()) {
         out << YAML::Key << "coordinates" << YAML::Value << YAML::BeginSeq;

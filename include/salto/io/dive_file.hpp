@@ -45,7 +45,8 @@ Dive LoadBodyFile(const std::string& path, std::vector<std::string>* notes = nul
 
 /// The canonical dive file of `dive`: presets expanded into explicit segments, measured angles
 /// inline, angles in radians, every number in its shortest round-trip decimal form. Loading it
-/// gives the same dive, up to the last bit of re-normalised axes and offset rotations. With
+/// gives the same dive, up to the last bit of re-normalised coordinate axes (offset rotations
+/// that an axis and an angle would not give back exactly are written as matrices). With
 /// `body_file`, the body is written as a reference to the file it was read from with its default
 /// options (`body: {biomod: FILE}` for a .bioMod, else `body: {yeadon: FILE}`), FILE as given:
 /// relative to the folder of the file the text is written to.
