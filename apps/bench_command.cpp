@@ -74,7 +74,7 @@ int RunBench(const BenchArgs& a) {
   o.closed_form_rigid = !a.integrate_rigid;
   std::string why;
   if (!o.IsValid(&why)) throw BadInput(why);
-  const Dive dive = io::LoadDiveFile(a.file);
+  const Dive dive = LoadDive(a.file);
 
   // one untimed run warms the caches and gives the numbers every run repeats exactly
   const SimulationResult r = Simulate(dive, o);

@@ -18,10 +18,6 @@ struct BodyArgs {
   double at = -1;  // s; negative: take-off
 };
 
-void PrintNotes(const std::vector<std::string>& notes) {
-  for (const std::string& n : notes) std::cerr << "salto: note: " << n << "\n";
-}
-
 int RunBody(const BodyArgs& a) {
   std::vector<std::string> notes;
   const Dive dive = io::LoadBodyFile(a.file, &notes);
@@ -37,7 +33,7 @@ int RunBody(const BodyArgs& a) {
   if (a.json) {
     std::cout << io::BodyJson(dive.body, s, t, q, notes);
   } else {
-    PrintNotes(notes);
+    for (const std::string& n : notes) std::cerr << "salto: note: " << n << "\n";
     std::cout << io::BodyTable(dive.body, s, t);
   }
   return kSuccess;
@@ -48,9 +44,7 @@ struct ExportArgs {
 };
 
 int RunExport(const ExportArgs& a) {
-  std::vector<std::string> notes;
-  const Dive dive = io::LoadBodyFile(a.file, &notes);
-  PrintNotes(notes);
+  const Dive dive = LoadBody(a.file);
   WriteWhole(a.biomod, io::BiomodText(dive.body, dive.name));
   return kSuccess;
 }

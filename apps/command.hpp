@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "salto/dive.hpp"
+
 namespace salto::cli {
 
 /// Exit statuses of the salto command (docs/cli.md).
@@ -58,6 +60,14 @@ std::vector<double> ReadNumberList(const std::string& text, int count, const std
 
 /// A check that an option's value is what ReadNumberList reads.
 CLI::Validator NumberList(int count, const std::string& names);
+
+/// Loads a dive file (io::LoadDiveFile) and prints what loading noticed (a stadium that
+/// Yeadon's measurements could not form, a segment of a .bioMod left out) on standard error, one
+/// "salto: note: ..." line each.
+Dive LoadDive(const std::string& file);
+
+/// The same for a dive file or a body file on its own (io::LoadBodyFile).
+Dive LoadBody(const std::string& file);
 
 /// Writes text to path atomically (a temporary file in the same folder, then a rename), so a
 /// failure never leaves a partial file. Throws BadInput when the file cannot be written.

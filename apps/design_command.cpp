@@ -110,9 +110,7 @@ Resolved Resolve(const BodyArgs& a) {
     r.body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
     base = design::HumanTechnique(a.move_time);
   } else {
-    std::vector<std::string> notes;
-    dive.emplace(io::LoadBodyFile(a.body, &notes));
-    for (const std::string& n : notes) std::cerr << "salto: note: " << n << "\n";
+    dive.emplace(LoadBody(a.body));
     if (dive->duration == 0) r.body_file = a.body;
     if (moves.empty())
       throw BadInput(

@@ -23,7 +23,7 @@ int RunReport(const ReportArgs& a) {
   o.rtol = a.rtol;
   std::string why;
   if (!o.IsValid(&why)) throw BadInput(why);
-  const Dive dive = io::LoadDiveFile(a.file);
+  const Dive dive = LoadDive(a.file);
   const SimulationResult r = Simulate(dive, o);
   std::cout << dive.name << "\n" << theory::SplitPhases(dive, r).Table();
   return kSuccess;

@@ -36,7 +36,7 @@ int RunSimulate(const SimulateArgs& a) {
         "(docs/viewer.md)");
   if (!a.html.empty() && a.samples >= 0 && a.samples < 2)
     throw BadInput("--html needs --samples of at least 2");
-  const Dive dive = io::LoadDiveFile(a.file);
+  const Dive dive = LoadDive(a.file);
   const SimulationResult r = Simulate(dive, o);
   // render everything before writing anything
   const std::string json = a.json.empty() ? "" : io::ResultJson(dive, r, o);
@@ -87,7 +87,7 @@ void RegisterSimulate(CLI::App& app, std::vector<Command>* commands) {
       app.add_subcommand("expand", "print the dive with presets expanded (canonical YAML)");
   expand->add_option("FILE", *file, "dive file (YAML), or - for standard input")->required();
   commands->push_back({expand, [file] {
-                         std::cout << io::CanonicalDiveYaml(io::LoadDiveFile(*file));
+                         std::cout << io::CanonicalDiveYaml(LoadDive(*file));
                          return kSuccess;
                        }});
 }
