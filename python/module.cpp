@@ -16,7 +16,10 @@
 
 #include "common.hpp"
 #include "salto/batch.hpp"
+#include "salto/body_summary.hpp"
 #include "salto/design/designer.hpp"
+#include "salto/io/biomod.hpp"
+#include "salto/io/body_report.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/mass_properties.hpp"
 #include "salto/pose.hpp"
@@ -363,12 +366,58 @@ PYBIND11_MODULE(_salto, m) {
   // the library's result, kept next to its Python mirror for the phase split
   py::class_<salto::SimulationResult>(m, "_NativeResult");
 
-  m.def("load", &io::LoadDiveFile, py::arg("path"),
-        "Load and validate a dive file (YAML); \"-\" reads standard input.");
-  m.def("parse", &io::ParseDive, py::arg("text"), py::arg("name") = "<string>",
-        py::arg("folder") = ".", "Parse and validate dive-file text; `folder` resolves CSV paths.");
-  m.def("expand", &io::CanonicalDiveYaml, py::arg("dive"),
-        "The canonical dive file: presets expanded into explicit segments.");
+  // what loading noticed (a replaced stadium, a left-out segment) becomes a Python warning
+  auto warn = [](const std::vector<std::string>& notes) {
+    for (const std::string& n : notes) PyErr_WarnEx(PyExc_UserWarning, n.c_str(), 2);
+  };
+  m.def(
+      "load",
+      [warn](const std::string& path) {
+        std::vector<std::string> notes;
+        salto::Dive d = io::LoadDiveFile(path, &notes);
+        warn(notes);
+        return d;
+      },
+      py::arg("path"),
+      "Load and validate a dive file (YAML); \"-\" reads standard input. What loading noticed "
+      "(a stadium the measurements could not form, a segment left out) is a UserWarning.");
+  m.def(
+      "parse",
+      [warn](const std::string& text, const std::string& name, const std::string& folder) {
+        std::vector<std::string> notes;
+        salto::Dive d = io::ParseDive(text, name, folder, &notes);
+        warn(notes);
+        return d;
+      },
+      py::arg("text"), py::arg("name") = "<string>", py::arg("folder") = ".",
+      "Parse and validate dive-file text; `folder` resolves the files it names.");
+  m.def(
+      "_load_body",
+      [warn](const std::string& path) {
+        std::vector<std::string> notes;
+        salto::Dive d = io::LoadBodyFile(path, &notes);
+        warn(notes);
+        return d;
+      },
+      py::arg("path"));
+  m.def(
+      "_body_json",
+      [](const salto::Dive& d, double t) {
+        if (!(t >= 0) || t > std::max(d.duration, 0.0))
+          throw py::value_error("at: found " + std::to_string(t) +
+                                " s; expected a time from 0 to " + std::to_string(d.duration) +
+                                " s (the flight)");
+        Eigen::VectorXd q(d.body.num_coordinates()), qdot(d.body.num_coordinates());
+        d.motion.Evaluate(t, q.data(), qdot.data());
+        return io::BodyJson(d.body, salto::SummariseBody(d.body, q), t, q, {});
+      },
+      py::arg("dive"), py::arg("at"));
+  m.def(
+      "_biomod_text", [](const salto::Dive& d) { return io::BiomodText(d.body, d.name); },
+      py::arg("dive"));
+  m.def(
+      "expand", [](const salto::Dive& d) { return io::CanonicalDiveYaml(d); }, py::arg("dive"),
+      "The canonical dive file: presets expanded into explicit segments.");
   m.def(
       "_simulate",
       [](const salto::Dive& dive, int samples, double rtol, const std::string& integrator,

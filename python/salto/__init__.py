@@ -41,7 +41,7 @@ __all__ = [
     "Dive", "KickModel", "DiveFileError", "SimulationError", "BatchError", "DesignError",
     "load", "parse", "expand", "dive_from_dict", "simulate", "simulate_many", "top", "kick",
     "phase_split", "report", "design", "scan", "scan_csv", "segment_frames", "Namespace",
-    "PRESETS", "MAX_STEPS",
+    "PRESETS", "MAX_STEPS", "body", "load_body", "export_biomod",
 ]
 
 PRESETS = ("one_arm_diver", "human")
@@ -209,6 +209,32 @@ def simulate_many(dives, samples=0, rtol=1e-10, integrator="rkf78", max_steps=MA
         dives, int(samples), float(rtol), integrator, int(max_steps), int(threads), callback,
         bool(integrate_rigid)))
     return [_result(p) for p in pairs]
+
+
+def load_body(path):
+    """A body on its own or in a dive, as `salto body` reads it: a .bioMod model, a Yeadon
+    measurement file or a dive file. A bare body is a Dive with no motion and zero duration.
+    What loading noticed is a UserWarning."""
+    return _salto._load_body(_os.fspath(path))
+
+
+def body(source, at=0.0):
+    """What a body is at time `at` (s) of its dive, as `salto body --json` (docs/results.md):
+    fields mass (kg), com (m, in B), inertia (3x3, kg m^2, about the com), principal_moments
+    (ascending), principal_axes (one unit vector per moment), segments (name, parent, mass,
+    com, principal_moments), coordinates (rad), time. `source` is a Dive or a path (a dive file,
+    a .bioMod model or a Yeadon measurement file)."""
+    dive = source if isinstance(source, Dive) else load_body(source)
+    return _wrap(_json.loads(_salto._body_json(dive, float(at))))
+
+
+def export_biomod(source, path):
+    """Writes the body of `source` (a Dive or a path, as for body()) to `path` as a .bioMod model
+    that salto reads back to the same body, as `salto export --biomod`."""
+    dive = source if isinstance(source, Dive) else load_body(source)
+    text = _salto._biomod_text(dive)
+    with open(_os.fspath(path), "w", encoding="utf-8") as out:
+        out.write(text)
 
 
 def top(inertia, momentum):
