@@ -59,7 +59,7 @@ clean:
 
 fuzz-build: deps
 	cmake --preset asan
-	cmake --build --preset asan -j $(JOBS) --target dive_file_fuzzer command_line_fuzzer
+	cmake --build --preset asan -j $(JOBS) --target dive_file_fuzzer command_line_fuzzer biomod_fuzzer yeadon_file_fuzzer
 
 # each fuzzer for FUZZ_SECONDS (default 10 minutes): make fuzz FUZZ_SECONDS=3600
 fuzz: fuzz-build
