@@ -66,10 +66,12 @@ class CMakeBuild(build_ext):
         shutil.copyfile(built[0], target)
 
 
+# setuptools' own files (build/, python/salto.egg-info/ by default) go to build-python/, out of
+# the source folders and of build/, the Makefile's CMake build
+(ROOT / "build-python").mkdir(exist_ok=True)
 setup(
     version=cmake_version(),
     ext_modules=[Extension("salto._salto", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
-    # setuptools' own folder: build/ is the CMake build of the Makefile
-    options={"build": {"build_base": "build-python"}},
+    options={"build": {"build_base": "build-python"}, "egg_info": {"egg_base": "build-python"}},
 )
