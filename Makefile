@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= 2
 SALTO := $(BUILD)/apps/salto
 # the version, from project(salto VERSION ...) in CMakeLists.txt
-VERSION := $(shell sed -n 's/^project(salto VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
+VERSION := $(shell sed -n 's/^project.salto VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
 
 # the sanitizer build (CMakePresets.json, preset asan): clang with ASan + UBSan, which holds the
 # libFuzzer targets too, so that the fuzzers and the sanitized suite share one build
