@@ -14,6 +14,8 @@
 #include <optional>
 #include <set>
 
+#include "detail/edit_distance.hpp"
+
 namespace salto::io {
 namespace {
 
@@ -55,29 +57,13 @@ std::string Shown(const std::string& s) {
   return "'" + (s.size() > kMaxShown ? s.substr(0, kMaxShown) + "..." : s) + "'";
 }
 
-// Levenshtein distance, for did-you-mean hints on unknown keywords.
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // "; did you mean 'x'?" for the closest of `known` within two edits, or nothing.
 std::string Suggestion(const std::string& word, const std::vector<std::string>& known) {
   if (word.size() > 64) return "";
   std::string best;
   size_t best_d = 3;
   for (const auto& k : known) {
-    const size_t d = EditDistance(word, k);
+    const size_t d = detail::EditDistance(word, k);
     if (d < best_d) best_d = d, best = k;
   }
   return best.empty() ? "" : "; did you mean '" + best + "'?";

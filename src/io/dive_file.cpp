@@ -17,6 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include "detail/edit_distance.hpp"
+#include "detail/yaml_event_budget.hpp"
 #include "salto/io/biomod.hpp"
 #include "salto/io/yeadon_file.hpp"
 #include "salto/presets/human.hpp"
@@ -84,64 +86,12 @@ std::string Printable(const std::string& s, size_t max_bytes) {
   return out;
 }
 
-// Levenshtein distance, for did-you-mean hints on unknown keys.
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string Describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   if (n.IsSequence()) return "a list of " + std::to_string(n.size());
   if (n.IsMap()) return "a mapping";
   return "'" + Printable(n.Scalar(), kMaxShown) + "'";
 }
-
-// A first pass over the YAML events that stops the parser where it no longer advances:
-// yaml-cpp 0.7 emits nodes without end for a ',' outside a flow collection (a file that is just
-// "," or "[a], b"). Every event consumes input, at worst a few per byte (an empty "?" entry is
-// four), so a budget of 8 per byte is never reached by a real file.
-class EventBudget : public YAML::EventHandler {
- public:
-  struct Exceeded {
-    YAML::Mark mark;
-  };
-  explicit EventBudget(size_t bytes) : left_(8 * bytes + 64) {}
-  void OnDocumentStart(const YAML::Mark& m) override { Spend(m); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    Spend(m);
-  }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    Spend(m);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    Spend(m);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void Spend(const YAML::Mark& m) {
-    if (left_-- == 0) throw Exceeded{m};
-  }
-  size_t left_;
-};
 
 // Reads one YAML document with a path for every node, so each message can name its key.
 class Reader {
@@ -184,7 +134,7 @@ class Reader {
       std::string best;
       size_t best_d = 3;  // suggest only close matches
       for (const auto& a : allowed) {
-        const size_t d = EditDistance(k, a);
+        const size_t d = detail::EditDistance(k, a);
         if (d < best_d) best_d = d, best = a;
       }
       std::string known;
@@ -764,7 +714,7 @@ Dive ReadDive(const Reader& rd, const YAML::Node& root) {
         size_t best_d = 4;
         for (const auto& co : model->coordinates()) {
           known += (known.empty() ? "" : ", ") + co.name;
-          const size_t d = EditDistance(c, co.name);
+          const size_t d = detail::EditDistance(c, co.name);
           if (d < best_d) best_d = d, best = co.name;
         }
         rd.Fail(it->first, key,
@@ -830,11 +780,11 @@ Dive ParseDive(const std::string& text, const std::string& name, const std::stri
   try {
     std::istringstream stream(text);
     YAML::Parser parser(stream);
-    EventBudget budget(text.size());
+    detail::EventBudget budget(text.size());
     while (parser.HandleNextDocument(budget)) {
     }
     documents = YAML::LoadAll(text);
-  } catch (const EventBudget::Exceeded& e) {
+  } catch (const detail::EventBudget::Exceeded& e) {
     throw DiveFileError(name, line_of(e.mark), "(syntax)",
                         "the YAML parser does not advance here (a ',' outside [...] or {...}?)");
   } catch (const YAML::DeepRecursion& e) {

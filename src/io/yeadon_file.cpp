@@ -16,6 +16,9 @@
 #include <string_view>
 #include <vector>
 
+#include "detail/edit_distance.hpp"
+#include "detail/yaml_event_budget.hpp"
+
 namespace salto::io {
 namespace {
 
@@ -26,42 +29,6 @@ constexpr size_t kMaxSuggested = 64;  // keys longer than this get no did-you-me
 constexpr const char* kFactor = "measurementconversionfactor";
 constexpr const char* kTotalMass = "totalmass";
 
-// yaml-cpp 0.7 can stop advancing on some malformed input (a ',' outside a flow collection) and
-// emit events without end. A first pass counts the events against a budget far above what any
-// real file needs (a few per byte) and stops there.
-class EventBudget : public YAML::EventHandler {
- public:
-  struct Exceeded {
-    YAML::Mark mark;
-  };
-  explicit EventBudget(size_t bytes) : left_(8 * bytes + 64) {}
-  void OnDocumentStart(const YAML::Mark& m) override { Spend(m); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    Spend(m);
-  }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    Spend(m);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    Spend(m);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void Spend(const YAML::Mark& m) {
-    if (left_ == 0) throw Exceeded{m};
-    --left_;
-  }
-  size_t left_;
-};
-
 // 1-based line of a mark; yaml-cpp marks some nodes with no position (-1): those go to line 1.
 int LineOf(const YAML::Mark& mark) { return std::max(mark.line + 1, 1); }
 
@@ -71,21 +38,6 @@ std::string Lower(std::string_view s) {
   return out;
 }
 
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // "; did you mean 'X'?" for the candidate closest to `key` (case aside), or "".
 template <typename Names>
 std::string Suggestion(const std::string& key, const Names& candidates) {
@@ -93,7 +45,7 @@ std::string Suggestion(const std::string& key, const Names& candidates) {
   std::string best;
   size_t best_d = 3;  // suggest only close matches
   for (std::string_view candidate : candidates) {
-    const size_t d = Lower(key) == Lower(candidate) ? 0 : EditDistance(key, candidate);
+    const size_t d = Lower(key) == Lower(candidate) ? 0 : detail::EditDistance(key, candidate);
     if (d < best_d) best_d = d, best = std::string(candidate);
   }
   return best.empty() ? "" : "; did you mean '" + best + "'?";
@@ -127,11 +79,11 @@ std::vector<Entry> ReadMapping(const std::string& text, const std::string& file,
   try {
     std::istringstream stream(text);
     YAML::Parser parser(stream);
-    EventBudget budget(text.size());
+    detail::EventBudget budget(text.size());
     while (parser.HandleNextDocument(budget)) {
     }
     documents = YAML::LoadAll(text);
-  } catch (const EventBudget::Exceeded& e) {
+  } catch (const detail::EventBudget::Exceeded& e) {
     throw DiveFileError(file, LineOf(e.mark), "(syntax)",
                         "the YAML parser does not advance here (a ',' outside [...] or {...}?)");
   } catch (const YAML::DeepRecursion& e) {

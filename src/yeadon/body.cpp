@@ -11,6 +11,7 @@
 #include <numbers>
 #include <utility>
 
+#include "detail/edit_distance.hpp"
 #include "salto/yeadon/solids.hpp"
 
 // The construction follows the yeadon package (chrisdembia/yeadon, human.py and solid.py): the
@@ -104,21 +105,6 @@ Eigen::Vector3d ToSalto(const Eigen::Vector3d& p_yeadon) {
 
 std::string Metres(double x) { return fmt::format("{:.4g} m", x); }
 
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The measurement name closest to `name` (case ignored first: "ls1l" is Ls1L), or "".
 std::string Closest(const std::string& name) {
   if (name.size() > 64) return "";  // no measurement name is that long; spare the search
@@ -128,7 +114,7 @@ std::string Closest(const std::string& name) {
     std::string lower_a = name, lower_b(candidate);
     for (auto& c : lower_a) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (auto& c : lower_b) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    const size_t d = lower_a == lower_b ? 0 : EditDistance(name, candidate);
+    const size_t d = lower_a == lower_b ? 0 : detail::EditDistance(name, candidate);
     if (d < best_d) best_d = d, best = std::string(candidate);
   }
   return best;
