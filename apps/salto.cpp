@@ -6,6 +6,7 @@
 #include "app.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
+#include "salto/version.hpp"
 
 namespace salto::cli {
 
@@ -13,7 +14,7 @@ void BuildApp(CLI::App& app, std::vector<Command>* registered) {
   app.name("salto");
   app.description("salto: twisting somersaults of shape-changing bodies (docs/cli.md)");
   app.require_subcommand(1);
-  app.set_version_flag("--version", "salto 0.1.0");
+  app.set_version_flag("--version", std::string("salto ") + kVersion);
   std::vector<Command>& commands = *registered;
   RegisterSimulate(app, &commands);
   RegisterTop(app, &commands);

@@ -25,6 +25,7 @@
 #include "salto/pose.hpp"
 #include "salto/simulate.hpp"
 #include "salto/theory/euler_top.hpp"
+#include "salto/version.hpp"
 
 namespace salto::python {
 
@@ -362,6 +363,7 @@ PYBIND11_MODULE(_salto, m) {
       });
 
   m.attr("DEFAULT_MAX_STEPS") = salto::SimulateOptions{}.max_steps;
+  m.attr("__version__") = salto::kVersion;  // the C++ version (project() in CMakeLists.txt)
 
   // the library's result, kept next to its Python mirror for the phase split
   py::class_<salto::SimulationResult>(m, "_NativeResult");

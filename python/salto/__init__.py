@@ -36,6 +36,7 @@ from ._salto import (
     segment_frames,
 )
 from . import _salto
+from ._salto import __version__
 
 __all__ = [
     "Dive", "KickModel", "DiveFileError", "SimulationError", "BatchError", "DesignError",
