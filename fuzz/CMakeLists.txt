@@ -10,7 +10,9 @@ endif()
 # sanitizer runtime answers its coverage hooks when libFuzzer is not linked.
 set(SALTO_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
-target_compile_options(salto PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
+foreach(library salto_core salto_io)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
+endforeach()
 target_compile_options(salto_app PRIVATE -fsanitize=fuzzer-no-link ${SALTO_FUZZ_SANITIZE})
 
 # the CSV files the seeds name, gathered in one folder that ParseDive resolves them against
