@@ -55,6 +55,6 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     add_test(NAME package_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh python
              ${PROJECT_SOURCE_DIR} $<TARGET_FILE:salto_cli> ${PROJECT_VERSION})
     # it compiles the library and the module afresh, on two cores
-    set_tests_properties(package_python PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1800)
+    set_tests_properties(package_python PROPERTIES PROCESSORS 2 TIMEOUT 1800)
   endif()
 endif()

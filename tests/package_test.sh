@@ -12,8 +12,7 @@
 #     the source tree copied to a temporary folder, `pip install --no-build-isolation .` into a
 #     fresh venv (--system-site-packages, no package index); salto imported from the venv loads
 #     and simulates examples/default.yaml to the bits of `salto simulate --json`, and its
-#     version is VERSION, the C++ one. Exits 77 (skipped) when all that holds but the module has
-#     no __version__ yet.
+#     version (salto.__version__ and the installed package's) is VERSION, the C++ one.
 set -euo pipefail
 
 fail() { echo "package_test: $*" >&2; exit 1; }
@@ -117,11 +116,8 @@ for key in ("quaternion", "angular_momentum_body"):
         sys.exit(f"final.{key}: {got!r} from the venv's salto, {expected[key]!r} from salto simulate")
 if importlib.metadata.version("salto") != version:
     sys.exit(f"installed as version {importlib.metadata.version('salto')}, C++ version {version}")
-if not hasattr(salto, "__version__"):
-    print("package_test: salto has no __version__ (python/module.cpp, salto/__init__.py)")
-    sys.exit(77)
-if salto.__version__ != version:
-    sys.exit(f"salto.__version__ is {salto.__version__}, the C++ version {version}")
+if getattr(salto, "__version__", None) != version:
+    sys.exit(f"salto.__version__ is {getattr(salto, '__version__', None)}, the C++ version {version}")
 print(f"package_test: salto {version} pip-installed in a venv reproduces salto simulate")
 EOF
   ;;
