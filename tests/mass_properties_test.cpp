@@ -183,10 +183,10 @@ TEST(MassProperties, SumsAboutAPointEqualTheDirectTheoremTwo) {
 // The right-hand side sums the fixed part of the body once per interval and carries each
 // driven segment with the segments welded below it as one body: its Omega must be the one of
 // the full computation at every time of every interval.
-// Returns how many intervals used composites with kinematics, swung bodies, one common angle and
-// swung limbs alone.
+// Returns how many intervals took the general path (posed composites) and the common angle
+// (swung limbs fitted on one angle).
 struct FastPaths {
-  int composite = 0, swung = 0, common = 0, limbs_only = 0;
+  int composite = 0, common = 0;
 };
 FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   FastPaths used;
@@ -200,9 +200,12 @@ FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   for (size_t k = 0; k + 1 < b.size(); ++k) {
     rhs.SetInterval(b[k], b[k + 1]);
     used.composite += rhs.num_composites() > 0;
-    used.swung += rhs.num_swung_bodies() > 0;
     used.common += rhs.common_angle();
-    used.limbs_only += rhs.limbs_only();
+    // the paths exclude each other
+    if (!rhs.interval_is_rigid()) {
+      EXPECT_NE(rhs.num_composites() > 0, rhs.common_angle());
+    }
+    EXPECT_EQ(rhs.num_swung_bodies() > 0, rhs.common_angle());
     for (double f : {0.0, 0.3, 0.7, 1.0}) {
       const double t = b[k] + f * (b[k + 1] - b[k]);
       dive.motion.Evaluate(t, ws.q.data(), ws.qdot.data(),
@@ -224,14 +227,10 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnRandomTrees) {
   for (int k = 0; k < 5; ++k) {
     const FastPaths u = ExpectFastOmegaEqualsTheFullComputation(testing::RandomDive(rng, o));
     used.composite += u.composite;
-    used.swung += u.swung;
     used.common += u.common;
-    used.limbs_only += u.limbs_only;
   }
-  EXPECT_GT(used.composite, 0);  // every path was taken
-  EXPECT_GT(used.swung, 0);
+  EXPECT_GT(used.composite, 0);  // both paths were taken
   EXPECT_GT(used.common, 0);
-  EXPECT_GT(used.limbs_only, 0);
 }
 
 // The human examples move whole limbs at the shoulders and hips: welded forearms, hands,
@@ -241,8 +240,7 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
     SCOPED_TRACE(name);
     const auto counts = ExpectFastOmegaEqualsTheFullComputation(
         io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
-    EXPECT_GT(counts.swung, 0);  // the limbs swing at the shoulders and hips
-    EXPECT_GT(counts.limbs_only, 0);
+    EXPECT_GT(counts.composite, 0);  // limbs on moves of their own timing or span
   }
 }
 
@@ -350,9 +348,9 @@ TEST(MassProperties, OneRungeKuttaStepSumsTheSegmentsAtItsDistinctTimes) {
 }
 
 // PrepareStages keeps a step's stage terms for StageDerivative: the derivatives are
-// operator()'s at the stage times bit for bit, on every path (common angle, limbs, general,
-// rigid); stages with equal nodes, and a step starting where the one before ended or started,
-// compute nothing again; a new interval reuses nothing of the last.
+// operator()'s at the stage times bit for bit, on every path (common angle, general, rigid); stages
+// with equal nodes, and a step starting where the one before ended or started, compute nothing
+// again; a new interval reuses nothing of the last.
 TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
   std::mt19937_64 rng(82);
   testing::RandomDiveOptions o;
@@ -365,7 +363,7 @@ TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
                                         1.0 / 2, 5.0 / 6,  1.0 / 6, 2.0 / 3, 1.0 / 3,
                                         1,       0,        1};
   const DiveState x{3, -20, 7, 0.5, 0.5, -0.5, 0.5, 0};
-  int paths[4] = {0, 0, 0, 0};
+  int paths[4] = {0, 0, 0, 0};  // common angle, -, general, rigid
   for (const Dive& dive : dives) {
     detail::DynamicsEngine staged(dive.body, dive.motion, 2.0), plain(dive.body, dive.motion, 2.0);
     std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
@@ -374,10 +372,7 @@ TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
     for (size_t i = 0; i + 1 < b.size(); ++i) {
       staged.SetInterval(b[i], b[i + 1]);
       plain.SetInterval(b[i], b[i + 1]);
-      const int path = staged.interval_is_rigid() ? 3
-                       : staged.common_angle()    ? 0
-                       : staged.limbs_only()      ? 1
-                                                  : 2;
+      const int path = staged.interval_is_rigid() ? 3 : staged.common_angle() ? 0 : 2;
       ++paths[path];
       const double h = (b[i + 1] - b[i]) / 3;
       // a step (10 new times), a retry from the same start with half the size, the next step
@@ -388,7 +383,7 @@ TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
         const long before = staged.inertia_evaluations();
         staged.PrepareStages(t, size, c);
         const long made = staged.inertia_evaluations() - before;
-        if (path == 0 || path == 1) {
+        if (path != 3) {
           EXPECT_EQ(made, n++ == 0 ? 10 : 9);
         }
         for (size_t k = 0; k < c.size(); ++k) {
@@ -402,13 +397,12 @@ TEST(MassProperties, PreparedStagesGiveTheRightHandSideBitForBit) {
       staged.SetInterval(b[i], b[i + 1]);
       const long before = staged.inertia_evaluations();
       staged.PrepareStages(b[i], h / 4, c);
-      if (path == 0 || path == 1) {
+      if (path != 3) {
         EXPECT_EQ(staged.inertia_evaluations() - before, 10);
       }
     }
   }
   EXPECT_GE(paths[0], 2);
-  EXPECT_GT(paths[1], 0);
   EXPECT_GT(paths[2], 0);
   EXPECT_GT(paths[3], 0);
 }

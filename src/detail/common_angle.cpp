@@ -5,6 +5,13 @@
 
 namespace salto::detail {
 
+bool CommonAngle::Alike(const MovePiece& a, const MovePiece& b) {
+  const double span = b.to - b.from, span0 = a.to - a.from;
+  const double sigma = span * span0 < 0 ? -1.0 : 1.0;
+  return b.SameTiming(a) && std::abs(span - sigma * span0) <=
+                                4 * std::numeric_limits<double>::epsilon() * std::abs(span0);
+}
+
 std::optional<CommonAngle> CommonAngle::Fit(const SwungBodies& swung,
                                             std::span<const MovePiece* const> moves,
                                             const MassSums& fixed,
@@ -15,15 +22,8 @@ std::optional<CommonAngle> CommonAngle::Fit(const SwungBodies& swung,
   from_sign.clear();
   const MovePiece* first = moves.front();
   for (const MovePiece* piece : moves) {
-    // spans written in degrees differ in the last bits once converted: an angle off by a few
-    // rounding errors is a rounding error
-    const double span = piece->to - piece->from, span0 = first->to - first->from;
-    const double sigma = span * span0 < 0 ? -1.0 : 1.0;
-    if (piece->at != first->at || piece->duration != first->duration ||
-        piece->profile != first->profile ||
-        !(std::abs(span - sigma * span0) <=
-          4 * std::numeric_limits<double>::epsilon() * std::abs(span0)))
-      return std::nullopt;
+    if (!Alike(*first, *piece)) return std::nullopt;
+    const double sigma = (piece->to - piece->from) * (first->to - first->from) < 0 ? -1.0 : 1.0;
     from_sign.push_back({std::cos(piece->from), std::sin(piece->from), sigma});
   }
   CommonAngle fit;

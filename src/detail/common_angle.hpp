@@ -26,6 +26,11 @@ struct CommonAngle {
   /// xy, xz, yz, then A_B / u' (kg m^2) x, y, z. One matrix, so that Eigen vectorises the sum.
   Eigen::Matrix<double, 9, 5> terms;
 
+  /// True when moves a and b, each swinging a limb, can share one common angle: the same
+  /// timing and profile, spans equal up to sign (to rounding: spans written in degrees differ
+  /// in their last bits once converted).
+  static bool Alike(const MovePiece& a, const MovePiece& b);
+
   /// The fit when the swung bodies' moves (moves[k] of swung.bodies[k]) allow it, with `fixed`
   /// the sums of the rest of the body; otherwise nullopt. *scratch: per-limb starts, kept by
   /// the caller so that fitting allocates nothing once sized.

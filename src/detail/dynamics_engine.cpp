@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "detail/sincos.hpp"
-
 namespace salto::detail {
 
 DynamicsEngine::DynamicsEngine(const BodyModel& model, const Motion& motion, double l_ref)
@@ -16,9 +14,22 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   t1_ = t1;
   cache_.Clear();
   banks_[0].n = banks_[1].n = 0;  // no stage of another interval is reused
-  // a segment is driven when a coordinate of its own joint moves, and moves relative to B when
-  // it or an ancestor is driven
+  // which coordinates move, once; a segment is driven when a coordinate of its own joint
+  // moves, and moves relative to B when it or an ancestor is driven
   const int n = model_.num_segments();
+  std::vector<char>& moving = scratch_.moving;
+  moving.resize(model_.num_coordinates());
+  moving_coordinates_.clear();
+  moves_.clear();
+  for (int c = 0; c < model_.num_coordinates(); ++c) {
+    moving[c] = motion_.MovesDuring(c, t0, t1);
+    if (!moving[c]) continue;
+    // a move spans the interval: its formula directly; measured angles through the motion
+    if (const std::optional<MovePiece> piece = motion_.MoveDuring(c, t0, t1))
+      moves_.emplace_back(c, *piece);
+    else
+      moving_coordinates_.push_back(c);
+  }
   std::vector<char>& driven = scratch_.driven;
   std::vector<char>& moves = scratch_.moves;
   driven.assign(n, false);
@@ -26,21 +37,15 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   for (int i = 0; i < n; ++i) {
     const Segment& s = model_.segment(i);
     for (size_t k = 0; k < s.axes.size() && !driven[i]; ++k)
-      driven[i] = motion_.MovesDuring(s.first_coordinate + static_cast<int>(k), t0, t1);
+      driven[i] = moving[s.first_coordinate + static_cast<int>(k)];
     moves[i] = driven[i] || (s.parent >= 0 && moves[s.parent]);
-  }
-  moving_coordinates_.clear();
-  moves_.clear();
-  for (int c = 0; c < model_.num_coordinates(); ++c) {
-    if (!motion_.MovesDuring(c, t0, t1)) continue;
-    // a move spans the interval: its formula directly; measured angles through the motion
-    if (const std::optional<MovePiece> piece = motion_.MoveDuring(c, t0, t1))
-      moves_.emplace_back(c, *piece);
-    else
-      moving_coordinates_.push_back(c);
   }
   rigid_ = moving_coordinates_.empty() && moves_.empty();
   common_.reset();
+  composites_.clear();
+  swung_.Clear();
+  swung_moves_.clear();
+  posed_.clear();
   // the whole pose at t0, and the sums of the fixed part about the CoM there
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
   if (rigid_) ws_.qdot.setZero();
@@ -75,8 +80,30 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   carries_posed.assign(n, false);
   for (int i = 0; i < n; ++i)
     if (posed[i] && model_.segment(i).parent >= 0) carries_posed[model_.segment(i).parent] = true;
-  composites_.clear();
-  swung_.Clear();
+  // A driven segment whose parent is fixed in B, swung by one coordinate with no posed segment
+  // below it, is a limb. When every moving coordinate swings a limb with moves alike (one
+  // timing and profile, spans equal up to sign), the whole body is fitted as a polynomial in
+  // one common angle (CommonAngle); otherwise every driven segment is posed at each evaluation
+  // (PosedBodies), which costs about as little per evaluation as a limb's fitted polynomial
+  // and nothing to fit.
+  std::vector<int>& swinging = scratch_.swinging;  // per segment: its one moving coordinate
+  swinging.assign(n, -1);
+  bool one_angle = moving_coordinates_.empty();
+  for (const auto& [c, piece] : moves_)
+    one_angle = one_angle && CommonAngle::Alike(moves_.front().second, piece);
+  for (int r = 0; r < n && one_angle; ++r) {
+    if (!driven[r]) continue;
+    const Segment& s = model_.segment(r);
+    int count = 0;
+    for (size_t k = 0; k < s.axes.size(); ++k) {
+      const int q = s.first_coordinate + static_cast<int>(k);
+      if (moving[q]) {
+        swinging[r] = q;
+        ++count;
+      }
+    }
+    one_angle = count == 1 && !moves[s.parent] && !carries_posed[r];
+  }
   for (int r = 0; r < n; ++r) {
     if (!driven[r]) continue;
     MassSums welded;
@@ -90,34 +117,26 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
     c.mass = body.mass;
     c.p_SoCm_S = R_SB * (body.p_BoCm_B - ws_.p_BoSo_B[r]);
     c.I_Cm_S = R_SB * body.I_Cm_B * R_SB.transpose();
-    const Segment& s = model_.segment(r);
-    int swinging = -1, count = 0;
-    for (size_t k = 0; k < s.axes.size(); ++k) {
-      const int q = s.first_coordinate + static_cast<int>(k);
-      if (motion_.MovesDuring(q, t0, t1)) {
-        swinging = q;
-        ++count;
-      }
-    }
-    if (count == 1 && !moves[s.parent] && !carries_posed[r]) {
-      swung_.Add(Swing(model_, c, swinging, static_sums_, &ws_));
+    if (one_angle) {
+      swung_.Add(Swing(model_, c, swinging[r], static_sums_, &ws_));
       posed[r] = false;
     } else {
       composites_.push_back(c);
     }
   }
-  posed_.clear();
   for (int i = 0; i < n; ++i)
     if (posed[i]) posed_.push_back(i);
-  // each swung body's move, when every moving coordinate swings one body with a move
-  swung_moves_.clear();
-  if (composites_.empty() && moving_coordinates_.empty() && posed_.empty() &&
-      moves_.size() == swung_.bodies.size())
-    for (const SwungBody& b : swung_.bodies)
-      for (const auto& [c, piece] : moves_)
-        if (c == b.coordinate) swung_moves_.push_back(&piece);
-  if (swung_moves_.size() != swung_.bodies.size()) swung_moves_.clear();
+  if (!one_angle) {
+    posed_bodies_.Plan(model_, ws_, posed_, composites_, moves_, moving_coordinates_);
+    return;
+  }
+  // each swung body's move
+  for (const SwungBody& b : swung_.bodies)
+    for (const auto& [c, piece] : moves_)
+      if (c == b.coordinate) swung_moves_.push_back(&piece);
+  assert(swung_moves_.size() == swung_.bodies.size());
   common_ = CommonAngle::Fit(swung_, swung_moves_, static_sums_, &scratch_.from_sign);
+  assert(common_);
 }
 
 inline const InertiaTerms& DynamicsEngine::InertiaAt(double t) {
@@ -129,48 +148,8 @@ const InertiaTerms& DynamicsEngine::NewInertiaAt(double t) {
   InertiaTerms& entry = *cache_.Claim(t);
   ++inertia_evaluations_;
   InertiaTerms* const out = &entry;
-  if (common_ || !swung_moves_.empty())
-    BatchInertia(&t, 1, &out);
-  else
-    GeneralInertia(t, out);
+  BatchInertia(&t, 1, &out);
   return entry;
-}
-
-void DynamicsEngine::GeneralInertia(double t, InertiaTerms* out) {
-  // only the moving coordinates and the posed segments: the others keep the values of
-  // SetInterval
-  // limbs often move together: moves of the same timing share the profile's value
-  const MovePiece* timing = nullptr;
-  double f = 0, df = 0;
-  for (const auto& [c, piece] : moves_) {
-    if (!timing || !piece.SameTiming(*timing)) {
-      piece.Progress(t, &f, &df);
-      timing = &piece;
-    }
-    piece.AtProgress(f, df, &ws_.q[c], &ws_.qdot[c]);
-  }
-  if (!moving_coordinates_.empty())
-    motion_.Evaluate(t, moving_coordinates_, ws_.q.data(), ws_.qdot.data(),
-                     t >= t1_ ? Motion::Side::kLeft : Motion::Side::kRight);
-  for (int i : posed_) UpdateSegmentKinematics(model_, i, ws_.q.data(), ws_.qdot.data(), &ws_);
-  MassSums sums = static_sums_;
-  for (const Composite& c : composites_) AddComposite(ws_, c, &sums);
-  // and limbs at the same angle (both arms, both legs) one sine and cosine
-  double q_last = NAN, c = 1, s = 0;
-  SwungTerms terms = SwungTerms::Zero();
-  for (const SwungBody& b : swung_.bodies) {
-    const double q = ws_.q[b.coordinate];
-    if (q != q_last) {
-      detail::SinCos(q, &s, &c);
-      q_last = q;
-    }
-    b.AddAt(c, s, ws_.qdot[b.coordinate], &terms);
-  }
-  if (!swung_.bodies.empty()) swung_.AddTo(terms, &sums);
-  const MassProperties mp = sums.Finish();
-  const Eigen::Matrix3d I_inv = mp.I_Cm_B.inverse();
-  out->J_B = (0.5 * l_ref_) * I_inv;
-  out->b_B = 0.5 * (I_inv * mp.A_B);
 }
 
 void DynamicsEngine::PrepareStages(double t, double h, std::span<const double> c) {
@@ -207,10 +186,11 @@ void DynamicsEngine::PrepareStages(double t, double h, std::span<const double> c
         bank.terms[k] = *before.of[j];
         continue;
       }
-    }
-    if (!common_ && swung_moves_.empty()) {
-      bank.terms[k] = InertiaAt(tk);
-      continue;
+      // or asked for already (the span's start, for its rate)
+      if (const InertiaTerms* known = cache_.Find(tk)) {
+        bank.terms[k] = *known;
+        continue;
+      }
     }
     todo[m] = tk;
     out[m++] = &bank.terms[k];

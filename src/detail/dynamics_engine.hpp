@@ -12,6 +12,7 @@
 
 #include "detail/common_angle.hpp"
 #include "detail/inertia_terms.hpp"
+#include "detail/posed_bodies.hpp"
 #include "detail/swung_bodies.hpp"
 #include "detail/time_cache.hpp"
 #include "salto/body.hpp"
@@ -28,19 +29,17 @@ namespace salto::detail {
 /// Per interval it sums the segments that do not move relative to B once (MassSums) and per
 /// evaluation only the moving ones, a driven segment (one whose own joint moves) together with
 /// the segments welded below it as one rigid body (Composite); where no coordinate moves, I^-1
-/// is computed once (A = 0 there). The evaluation paths of a move, fastest first:
+/// is computed once (A = 0 there). The evaluation paths of a move:
 ///   - common angle (CommonAngle): every moving limb on one angle, one fitted polynomial;
-///   - swung limbs (SwungBodies::Evaluate): every moving coordinate swings one limb from a parent
-///     fixed in B with a move of its own, fitted polynomials summed for many times at once;
-///   - general: composites posed segment by segment, measured angles through the motion, swung
-///     limbs among them at their own angles.
+///   - general (PosedBodies): the composites posed segment by segment, any moves, joints of
+///     several axes, chains, measured angles.
+/// Both evaluate many times at once, as structures of arrays that the compiler vectorises.
 ///
-/// During a move the inertia terms (InertiaTerms) depend on time alone, so the general path
+/// During a move the inertia terms (InertiaTerms) depend on time alone, so the engine
 /// remembers recent times (TimeCache): the same time gives the same bits without summing the
 /// segments again. An integrator can also have them computed ahead for all of a step's stage
-/// times at once (PrepareStages), which lets the evaluations overlap instead of each waiting on
-/// its own chain of dependent operations, and read them by stage (StageDerivative), with no
-/// lookup at all (salto's rkf78).
+/// times at once (PrepareStages), one batch of independent times, and read them by stage
+/// (StageDerivative), with no lookup at all (salto's rkf78).
 class DynamicsEngine {
  public:
   DynamicsEngine(const BodyModel& model, const Motion& motion, double l_ref);
@@ -68,13 +67,12 @@ class DynamicsEngine {
 
   double l_ref() const { return l_ref_; }
   long evaluations() const { return evaluations_; }
-  /// Bodies of the current interval summed as composites, and as swung limbs.
+  /// Bodies of the current interval posed as composites, and fitted as limbs on the common
+  /// angle.
   int num_composites() const { return static_cast<int>(composites_.size()); }
   int num_swung_bodies() const { return static_cast<int>(swung_.bodies.size()); }
   /// True when the current interval takes the common-angle path.
   bool common_angle() const { return common_.has_value(); }
-  /// True when the current interval takes the swung-limbs path.
-  bool limbs_only() const { return !swung_moves_.empty() && !common_; }
   /// How often the segment sums of Theorem 2 were made (once per distinct time of a move).
   long inertia_evaluations() const { return inertia_evaluations_; }
 
@@ -86,14 +84,12 @@ class DynamicsEngine {
   const InertiaTerms& InertiaAt(double t);
   // InertiaAt for a time not remembered: computed and remembered (InertiaAt's hit stays inline)
   const InertiaTerms& NewInertiaAt(double t);
-  // the general path at time t into *out
-  void GeneralInertia(double t, InertiaTerms* out);
-  // the common-angle or the swung-limbs path, whichever this interval takes, at n times
-  void BatchInertia(const double* t, int n, InertiaTerms* const* out) const {
+  // the inertia terms at n times by the path this interval takes
+  void BatchInertia(const double* t, int n, InertiaTerms* const* out) {
     if (common_)
       common_->Evaluate(t, n, l_ref_, out);
     else
-      swung_.Evaluate(swung_moves_, static_sums_, l_ref_, t, n, out);
+      posed_bodies_.Evaluate(motion_, t1_, static_sums_, l_ref_, t, n, out);
   }
 
   const BodyModel& model_;
@@ -120,8 +116,8 @@ class DynamicsEngine {
   // SetInterval's per-segment flags and the common angle's per-limb starts, kept so that
   // setting an interval allocates nothing once the first has sized them
   struct IntervalScratch {
-    std::vector<char> driven, moves, posed, carries_posed;
-    std::vector<int> carrier;
+    std::vector<char> moving, driven, moves, posed, carries_posed;
+    std::vector<int> carrier, swinging;
     std::vector<std::array<double, 3>> from_sign;
   };
   IntervalScratch scratch_;
@@ -130,9 +126,10 @@ class DynamicsEngine {
   SwungBodies swung_;
   std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
   std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
-  // each swung body's move, when every moving coordinate swings one body with a move; else empty
+  // each swung body's move, when the common angle applies; else empty
   std::vector<const MovePiece*> swung_moves_;
   std::optional<CommonAngle> common_;
+  PosedBodies posed_bodies_;  // the general path, planned when neither of those applies
   static constexpr int kInertiaCacheBits = 7;
   TimeCache<InertiaTerms, kInertiaCacheBits> cache_;
   long evaluations_ = 0;

@@ -129,54 +129,6 @@ struct SwungBodies {
     sums->linear += v.segment<3>(9);
     sums->angular += v.segment<3>(12);
   }
-
-  /// The inertia terms at the n <= kInertiaBatch times t[i] (s) into *out[i], when every moving
-  /// coordinate swings one of the bodies with a move of its own (moves[k] the move of
-  /// bodies[k]) and `fixed` sums the rest: the limbs' terms over all times, body by body, then
-  /// Theorem 2's sums per time, one step of the formula at a time over all times so that the
-  /// loops vectorise. l_ref: the state's scale, kg m^2/s.
-  void Evaluate(std::span<const MovePiece* const> moves, const MassSums& fixed, double l_ref,
-                const double* t, int n, InertiaTerms* const* out) const {
-    double sum[15][kInertiaBatch];
-    for (int r = 0; r < 15; ++r) std::fill_n(sum[r], n, 0.0);
-    // limbs often move together: moves of the same timing share the profile's values
-    double p[kInertiaBatch], dp[kInertiaBatch];
-    for (size_t k = 0; k < bodies.size(); ++k) {
-      const MovePiece& piece = *moves[k];
-      if (k == 0 || !piece.SameTiming(*moves[k - 1])) piece.Progress(t, n, p, dp);
-      double q[kInertiaBatch], qdot[kInertiaBatch];
-      for (int i = 0; i < n; ++i) piece.AtProgress(p[i], dp[i], &q[i], &qdot[i]);
-      const TrigBasisBatch<kInertiaBatch> basis(q, n);
-      const Eigen::Matrix<double, 15, 5>& T = bodies[k].terms;
-      for (int r = 0; r < 9; ++r)
-        for (int i = 0; i < n; ++i) sum[r][i] += basis.At(T, r, i);
-      // the momenta's rows, per unit rate
-      for (int r = 9; r < 15; ++r)
-        for (int i = 0; i < n; ++i) sum[r][i] += qdot[i] * basis.At(T, r, i);
-    }
-    // Theorem 2 from the sums about P (MassSums::Finish's formulas, over all times): with
-    // d = first / m and c' = linear / m, I = second - m (|d|^2 1 - d d^T), A = angular - m d x c'
-    const MassSums& f = fixed;
-    const double m = f.mass + mass;
-    double I[6][kInertiaBatch], A[3][kInertiaBatch];
-    for (int i = 0; i < n; ++i) {
-      const double dx = (f.first.x() + sum[0][i]) / m, dy = (f.first.y() + sum[1][i]) / m,
-                   dz = (f.first.z() + sum[2][i]) / m;
-      const double vx = (f.linear.x() + sum[9][i]) / m, vy = (f.linear.y() + sum[10][i]) / m,
-                   vz = (f.linear.z() + sum[11][i]) / m;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      I[0][i] = (f.second(0, 0) + sum[3][i]) - m * (d2 - dx * dx);
-      I[1][i] = (f.second(1, 1) + sum[4][i]) - m * (d2 - dy * dy);
-      I[2][i] = (f.second(2, 2) + sum[5][i]) - m * (d2 - dz * dz);
-      I[3][i] = (f.second(0, 1) + sum[6][i]) + m * dx * dy;
-      I[4][i] = (f.second(0, 2) + sum[7][i]) + m * dx * dz;
-      I[5][i] = (f.second(1, 2) + sum[8][i]) + m * dy * dz;
-      A[0][i] = (f.angular.x() + sum[12][i]) - m * (dy * vz - dz * vy);
-      A[1][i] = (f.angular.y() + sum[13][i]) - m * (dz * vx - dx * vz);
-      A[2][i] = (f.angular.z() + sum[14][i]) - m * (dx * vy - dy * vx);
-    }
-    StoreInertiaTerms(I, A, n, l_ref, out);
-  }
 };
 
 }  // namespace salto::detail
