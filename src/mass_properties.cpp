@@ -1,7 +1,10 @@
 #include "salto/mass_properties.hpp"
 
-#include <Eigen/Geometry>
+#include <Eigen/Geometry>  // cross
 #include <cassert>
+
+#include "detail/axis_rotation.hpp"
+#include "detail/sincos.hpp"
 
 namespace salto {
 
@@ -35,8 +38,11 @@ void UpdateSegmentKinematics(const BodyModel& model, int i, const double* q, con
     Eigen::Vector3d w = ws->w_BS_B[p];
     for (size_t k = 0; k < s.axes.size(); ++k) {
       const int c = s.first_coordinate + static_cast<int>(k);
-      w += (R * s.axes[k]) * qdot[c];
-      R = R * Eigen::AngleAxisd(q[c], s.axes[k]).toRotationMatrix();
+      double sin_q, cos_q;
+      detail::SinCos(q[c], &sin_q, &cos_q);
+      Eigen::Vector3d u;  // the axis in B
+      R = detail::RotatedAbout(R, s.axes[k], cos_q, sin_q, &u);
+      w += u * qdot[c];
     }
     ws->R_BS[i] = R;
     ws->w_BS_B[i] = w;
@@ -45,6 +51,27 @@ void UpdateSegmentKinematics(const BodyModel& model, int i, const double* q, con
   const Eigen::Vector3d r_SoScm_B = ws->R_BS[i] * s.p_SoScm_S;
   ws->p_BoScm_B[i] = ws->p_BoSo_B[i] + r_SoScm_B;
   ws->v_BoScm_B[i] = ws->v_BoSo_B[i] + ws->w_BS_B[i].cross(r_SoScm_B);
+}
+
+void ComputeSegmentPoses(const BodyModel& model, const double* q, Workspace* ws) {
+  // UpdateSegmentKinematics' formulas without the velocities
+  ws->R_BS[0].setIdentity();
+  ws->p_BoSo_B[0].setZero();
+  for (int i = 0; i < model.num_segments(); ++i) {
+    const Segment& s = model.segment(i);
+    if (s.parent >= 0) {
+      const int p = s.parent;
+      ws->p_BoSo_B[i] = ws->p_BoSo_B[p] + ws->R_BS[p] * s.p_PoSo_P;
+      Eigen::Matrix3d R = ws->R_BS[p] * s.R_PJ0;
+      for (size_t k = 0; k < s.axes.size(); ++k) {
+        double sin_q, cos_q;
+        detail::SinCos(q[s.first_coordinate + static_cast<int>(k)], &sin_q, &cos_q);
+        R = detail::RotatedAbout(R, s.axes[k], cos_q, sin_q);
+      }
+      ws->R_BS[i] = R;
+    }
+    ws->p_BoScm_B[i] = ws->p_BoSo_B[i] + ws->R_BS[i] * s.p_SoScm_S;
+  }
 }
 
 void ComputeSegmentKinematics(const BodyModel& model, const double* q, const double* qdot,

@@ -67,6 +67,7 @@ class Driver {
     const double T = dive_.duration;
     // the breakpoints, then T (indexed, not appended: a dive allocates little)
     const std::vector<double> stops = dive_.motion.Breakpoints(0, T);
+    result_.intervals.reserve(stops.size() + 1);
     double t = 0;
     for (size_t s = 0; s <= stops.size(); ++s) {
       const double b = s < stops.size() ? stops[s] : T;
@@ -113,14 +114,15 @@ class Driver {
   // The span [t0, t1], in closed form where the body is rigid and the closed form applies.
   void Span(double t0, double t1) {
     system_.SetInterval(t0, t1);
-    rate_ = -1;
     std::optional<FreeRotation> exact;
     if (options_.closed_form_rigid && system_.interval_is_rigid())
       exact = FreeRotation::Make(system_.rigid_inertia(), MomentumOf(x_, l_ref_));
-    if (exact)
+    if (exact) {
       ClosedFormSpan(*exact, t0, t1);
-    else
+      rate_ = -1;  // the next span measures its own
+    } else {
       IntegrateSpan(t0, t1);
+    }
   }
 
   // Integrates from t0 to t1 exactly; dt_ carries the step-size suggestion across spans.
@@ -134,7 +136,8 @@ class Driver {
       if (d.steps + d.rejected_steps >= options_.max_steps)
         detail::ThrowTooManySteps(options_.max_steps);
       // cap the step so the body turns at most max_step_angle, at the rate of the last step
-      // (|Omega| at the start of the flight and of each span, whose shape may jump)
+      // (|Omega| at the start of the flight and after a span in closed form; the angles
+      // are continuous at the breakpoints, so the last step's rate carries over to the next span)
       if (rate_ < 0) rate_ = system_.Omega(x, t).norm();
       double h = dt_;
       if (rate_ > 0) h = std::min(h, options_.max_step_angle / rate_);

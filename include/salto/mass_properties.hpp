@@ -40,6 +40,10 @@ struct MassProperties {
 void ComputeSegmentKinematics(const BodyModel& model, const double* q, const double* qdot,
                               Workspace* ws);
 
+/// The poses alone (R_BS, p_BoSo_B, p_BoScm_B) of every segment for shape q (rad), one pass
+/// outward from the root; the velocities in `ws` are left as they are. For a body held at a
+/// shape, where the velocities are zero.
+void ComputeSegmentPoses(const BodyModel& model, const double* q, Workspace* ws);
 /// The same for segment i alone, from its parent's entries already in `ws` (parents-first).
 void UpdateSegmentKinematics(const BodyModel& model, int i, const double* q, const double* qdot,
                              Workspace* ws);

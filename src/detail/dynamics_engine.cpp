@@ -8,7 +8,9 @@
 namespace salto::detail {
 
 DynamicsEngine::DynamicsEngine(const BodyModel& model, const Motion& motion, double l_ref)
-    : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {}
+    : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
+  posed_bodies_.Reserve(model);
+}
 
 void DynamicsEngine::SetInterval(double t0, double t1) {
   t1_ = t1;
@@ -46,18 +48,21 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   swung_.Clear();
   swung_moves_.clear();
   posed_.clear();
-  // the whole pose at t0, and the sums of the fixed part about the CoM there
+  // the whole pose at t0, and the sums of the fixed part about the CoM there; the segments'
+  // velocities in ws_ stay zero (those of the fixed part; the moving bodies' terms are summed
+  // at each evaluation)
   motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
-  if (rigid_) ws_.qdot.setZero();
-  ComputeSegmentKinematics(model_, ws_.q.data(), ws_.qdot.data(), &ws_);
-  const MassProperties mp0 = SumMassProperties(model_, ws_);
+  ComputeSegmentPoses(model_, ws_.q.data(), &ws_);
   if (rigid_) {
-    I_rigid_ = mp0.I_Cm_B;
-    J_rigid_ = (0.5 * l_ref_) * mp0.I_Cm_B.inverse();
+    I_rigid_ = SumMassProperties(model_, ws_).I_Cm_B;
+    J_rigid_ = (0.5 * l_ref_) * I_rigid_.inverse();
     return;
   }
+  // the fixed part summed about the whole body's CoM at t0 (a point near the CoM keeps the
+  // parallel-axis shift free of cancellation)
   static_sums_ = MassSums();
-  static_sums_.p_BoP_B = mp0.p_BoCm_B;
+  for (int i = 0; i < n; ++i) static_sums_.p_BoP_B += model_.segment(i).mass * ws_.p_BoScm_B[i];
+  static_sums_.p_BoP_B /= model_.total_mass();
   for (int i = 0; i < n; ++i)
     if (!moves[i]) static_sums_.Add(model_, ws_, i);
   // A moving segment that is not driven is welded to its parent for the interval: each driven

@@ -1,9 +1,9 @@
 #include "detail/posed_bodies.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 
+#include "detail/axis_rotation.hpp"
 #include "detail/sincos.hpp"
 
 namespace salto::detail {
@@ -47,6 +47,21 @@ void FinishInertiaTerms(const MassSums& fixed, double mass, const double (*sum)[
 }
 
 }  // namespace
+
+void PosedBodies::Reserve(const BodyModel& model) {
+  const size_t segments = model.num_segments(), coordinates = model.num_coordinates();
+  moves_.reserve(coordinates);
+  measured_.reserve(coordinates);
+  joints_.reserve(segments);
+  factors_.reserve(coordinates);
+  carried_.reserve(segments);
+  slot_of_.reserve(coordinates);
+  pose_of_.reserve(segments);
+  q_all_.reserve(coordinates);
+  qdot_all_.reserve(coordinates);
+  angles_.reserve(4 * coordinates);
+  poses_.reserve(segments);
+}
 
 void PosedBodies::Plan(const BodyModel& model, const Workspace& ws, std::span<const int> posed,
                        std::span<const Composite> composites,
@@ -92,11 +107,12 @@ void PosedBodies::Plan(const BodyModel& model, const Workspace& ws, std::span<co
         continue;
       }
       // a fixed axis: into the fixed rotation before the next moving one
-      const Eigen::Matrix3d C = Eigen::AngleAxisd(ws.q[c], s.axes[k]).toRotationMatrix();
+      double sin_q, cos_q;
+      SinCos(ws.q[c], &sin_q, &cos_q);
       if (static_cast<int>(factors_.size()) == j.first_factor) {
-        j.R0 = j.R0 * C;
+        j.R0 = RotatedAbout(j.R0, s.axes[k], cos_q, sin_q);
       } else {
-        factors_.back().after = factors_.back().after * C;
+        factors_.back().after = RotatedAbout(factors_.back().after, s.axes[k], cos_q, sin_q);
         factors_.back().after_is_identity = false;
       }
     }

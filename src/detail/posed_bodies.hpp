@@ -31,6 +31,9 @@ namespace salto::detail {
 /// costs three multiply-adds per entry.
 class PosedBodies {
  public:
+  /// Sizes the scratch for intervals of `model`, so that planning allocates nothing.
+  void Reserve(const BodyModel& model);
+
   /// Plans an interval. `ws` holds the pose at the interval's start, from which come the fixed
   /// parents' poses and the fixed coordinates' angles; `posed` lists the segments whose pose
   /// each evaluation needs, parents first; `composites` the rigid bodies that driven ones carry;

@@ -1,6 +1,9 @@
 #include "detail/swung_bodies.hpp"
 
-#include <Eigen/Geometry>
+#include <Eigen/Geometry>  // cross
+
+#include "detail/axis_rotation.hpp"
+#include "detail/sincos.hpp"
 
 namespace salto::detail {
 
@@ -24,22 +27,15 @@ SwungBody Swing(const BodyModel& model, const Composite& c, int coordinate, cons
     for (size_t k = 0; k < s.axes.size(); ++k) {
       const int q = s.first_coordinate + static_cast<int>(k);
       const Eigen::Vector3d& a = s.axes[k];
-      if (q != coordinate) {
-        w += (R * a) * ws->qdot[q];
-        R = R * Eigen::AngleAxisd(ws->q[q], a).toRotationMatrix();
+      Eigen::Vector3d u;      // the axis in B
+      if (q != coordinate) {  // fixed during the interval
+        double sin_q, cos_q;
+        SinCos(ws->q[q], &sin_q, &cos_q);
+        R = RotatedAbout(R, a, cos_q, sin_q);
         continue;
       }
-      w += R * a;  // at unit rate
-      // Rodrigues: Rot(a, theta) = cos 1 + sin [a]x + (1 - cos) a a^T
-      Eigen::Matrix3d rot = (1 - ct) * a * a.transpose();
-      rot.diagonal().array() += ct;
-      rot(0, 1) -= st * a.z();
-      rot(1, 0) += st * a.z();
-      rot(0, 2) += st * a.y();
-      rot(2, 0) -= st * a.y();
-      rot(1, 2) -= st * a.x();
-      rot(2, 1) += st * a.x();
-      R = R * rot;
+      R = RotatedAbout(R, a, ct, st, &u);
+      w += u;  // at unit rate
     }
     ws->R_BS[r] = R;
     ws->w_BS_B[r] = w;
