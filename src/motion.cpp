@@ -64,29 +64,40 @@ void MovePiece::Evaluate(double t, double* q, double* qdot) const {
 
 void MovePiece::Progress(const double* t, int n, double* f, double* df) const {
   // the fraction of the move done f(s) and df/ds at s = (t - at) / duration in [0, 1], one step
-  // at a time over all times (the loops vectorise)
-  for (int i = 0; i < n; ++i) f[i] = std::clamp((t[i] - at) / duration, 0.0, 1.0);
-  switch (profile) {
-    case Profile::kCosine:
-      // pi s into f, its cosine into f and its sine into df
-      for (int i = 0; i < n; ++i) f[i] *= std::numbers::pi;
-      detail::SinCos(f, n, df, f);
-      for (int i = 0; i < n; ++i) {
-        f[i] = 0.5 * (1 - f[i]);
-        df[i] = 0.5 * std::numbers::pi * df[i];
+  // at a time over a chunk of times in local arrays, which cannot overlap, so that the loops
+  // vectorise
+  constexpr int kChunk = 16;
+  for (int i0 = 0; i0 < n; i0 += kChunk) {
+    const int m = std::min(kChunk, n - i0);
+    double s[kChunk], value[kChunk], rate[kChunk];
+    for (int i = 0; i < m; ++i) s[i] = std::clamp((t[i0 + i] - at) / duration, 0.0, 1.0);
+    switch (profile) {
+      case Profile::kCosine: {
+        double x[kChunk], sin_x[kChunk], cos_x[kChunk];
+        for (int i = 0; i < m; ++i) x[i] = std::numbers::pi * s[i];
+        detail::SinCos(x, m, sin_x, cos_x);
+        for (int i = 0; i < m; ++i) {
+          value[i] = 0.5 * (1 - cos_x[i]);
+          rate[i] = 0.5 * std::numbers::pi * sin_x[i];
+        }
+        break;
       }
-      return;
-    case Profile::kQuintic:
-      for (int i = 0; i < n; ++i) {
-        const double s = f[i];
-        f[i] = s * s * s * (10 - 15 * s + 6 * s * s);
-        df[i] = 30 * s * s * (1 - s) * (1 - s);
-      }
-      return;
-    case Profile::kLinear:
-      break;
+      case Profile::kQuintic:
+        for (int i = 0; i < m; ++i) {
+          value[i] = s[i] * s[i] * s[i] * (10 - 15 * s[i] + 6 * s[i] * s[i]);
+          rate[i] = 30 * s[i] * s[i] * (1 - s[i]) * (1 - s[i]);
+        }
+        break;
+      case Profile::kLinear:
+        for (int i = 0; i < m; ++i) {
+          value[i] = s[i];
+          rate[i] = 1;
+        }
+        break;
+    }
+    std::copy_n(value, m, f + i0);
+    std::copy_n(rate, m, df + i0);
   }
-  for (int i = 0; i < n; ++i) df[i] = 1;
 }
 
 void MovePiece::Evaluate(const double* t, int n, double* q, double* qdot) const {

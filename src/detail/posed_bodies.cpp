@@ -181,8 +181,14 @@ void PosedBodies::EvaluateLanes(const Motion& motion, double t1, const MassSums&
       }
     }
   }
-  for (size_t slot = 0; 4 * slot < angles_.size(); ++slot)
-    SinCos(angles_[4 * slot].v, N, angles_[4 * slot + 3].v, angles_[4 * slot + 2].v);
+  for (size_t slot = 0; 4 * slot < angles_.size(); ++slot) {
+    // through local arrays, which cannot overlap, so that the loop vectorises
+    double q[N], c[N], s[N];
+    std::copy_n(angles_[4 * slot].v, N, q);
+    SinCos(q, N, s, c);
+    std::copy_n(c, N, angles_[4 * slot + 2].v);
+    std::copy_n(s, N, angles_[4 * slot + 3].v);
+  }
 
   // the poses, parents first
   for (size_t jx = 0; jx < joints_.size(); ++jx) {
