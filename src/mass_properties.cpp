@@ -53,25 +53,28 @@ void UpdateSegmentKinematics(const BodyModel& model, int i, const double* q, con
   ws->v_BoScm_B[i] = ws->v_BoSo_B[i] + ws->w_BS_B[i].cross(r_SoScm_B);
 }
 
-void ComputeSegmentPoses(const BodyModel& model, const double* q, Workspace* ws) {
+void UpdateSegmentPose(const BodyModel& model, int i, const double* q, Workspace* ws) {
   // UpdateSegmentKinematics' formulas without the velocities
-  ws->R_BS[0].setIdentity();
-  ws->p_BoSo_B[0].setZero();
-  for (int i = 0; i < model.num_segments(); ++i) {
-    const Segment& s = model.segment(i);
-    if (s.parent >= 0) {
-      const int p = s.parent;
-      ws->p_BoSo_B[i] = ws->p_BoSo_B[p] + ws->R_BS[p] * s.p_PoSo_P;
-      Eigen::Matrix3d R = ws->R_BS[p] * s.R_PJ0;
-      for (size_t k = 0; k < s.axes.size(); ++k) {
-        double sin_q, cos_q;
-        detail::SinCos(q[s.first_coordinate + static_cast<int>(k)], &sin_q, &cos_q);
-        R = detail::RotatedAbout(R, s.axes[k], cos_q, sin_q);
-      }
-      ws->R_BS[i] = R;
+  const Segment& s = model.segment(i);
+  if (s.parent < 0) {
+    ws->R_BS[i].setIdentity();
+    ws->p_BoSo_B[i].setZero();
+  } else {
+    const int p = s.parent;
+    ws->p_BoSo_B[i] = ws->p_BoSo_B[p] + ws->R_BS[p] * s.p_PoSo_P;
+    Eigen::Matrix3d R = ws->R_BS[p] * s.R_PJ0;
+    for (size_t k = 0; k < s.axes.size(); ++k) {
+      double sin_q, cos_q;
+      detail::SinCos(q[s.first_coordinate + static_cast<int>(k)], &sin_q, &cos_q);
+      R = detail::RotatedAbout(R, s.axes[k], cos_q, sin_q);
     }
-    ws->p_BoScm_B[i] = ws->p_BoSo_B[i] + ws->R_BS[i] * s.p_SoScm_S;
+    ws->R_BS[i] = R;
   }
+  ws->p_BoScm_B[i] = ws->p_BoSo_B[i] + ws->R_BS[i] * s.p_SoScm_S;
+}
+
+void ComputeSegmentPoses(const BodyModel& model, const double* q, Workspace* ws) {
+  for (int i = 0; i < model.num_segments(); ++i) UpdateSegmentPose(model, i, q, ws);
 }
 
 void ComputeSegmentKinematics(const BodyModel& model, const double* q, const double* qdot,

@@ -44,6 +44,8 @@ void ComputeSegmentKinematics(const BodyModel& model, const double* q, const dou
 /// outward from the root; the velocities in `ws` are left as they are. For a body held at a
 /// shape, where the velocities are zero.
 void ComputeSegmentPoses(const BodyModel& model, const double* q, Workspace* ws);
+/// The pose alone of segment i, from its parent's pose already in `ws` (parents-first).
+void UpdateSegmentPose(const BodyModel& model, int i, const double* q, Workspace* ws);
 /// The same for segment i alone, from its parent's entries already in `ws` (parents-first).
 void UpdateSegmentKinematics(const BodyModel& model, int i, const double* q, const double* qdot,
                              Workspace* ws);

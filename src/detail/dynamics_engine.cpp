@@ -10,6 +10,40 @@ namespace salto::detail {
 DynamicsEngine::DynamicsEngine(const BodyModel& model, const Motion& motion, double l_ref)
     : model_(model), motion_(motion), l_ref_(l_ref), ws_(model) {
   posed_bodies_.Reserve(model);
+  // the point about which the segments are summed: the whole body's CoM at take-off, near the
+  // CoM at every other time too, which keeps the parallel-axis shifts free of cancellation
+  segment_sums_.resize(model.num_segments());
+  PoseAt(0);
+  p_BoP_B_.setZero();
+  for (int i = 0; i < model.num_segments(); ++i)
+    p_BoP_B_ += model.segment(i).mass * ws_.p_BoScm_B[i];
+  p_BoP_B_ /= model.total_mass();
+  posed_known_ = false;
+}
+
+void DynamicsEngine::PoseAt(double t) {
+  motion_.Evaluate(t, ws_.q.data(), ws_.qdot.data());
+  // a segment keeps its pose and its sums while its own angles and its parent's pose stay
+  // (most of the body, from one interval to the next)
+  std::vector<char>& changed = scratch_.changed;
+  changed.assign(model_.num_segments(), !posed_known_);
+  for (int i = 0; i < model_.num_segments(); ++i) {
+    const Segment& s = model_.segment(i);
+    char& c = changed[i];
+    if (s.parent >= 0 && changed[s.parent]) c = true;
+    for (size_t k = 0; k < s.axes.size() && !c; ++k) {
+      const int q = s.first_coordinate + static_cast<int>(k);
+      c = ws_.q[q] != q_posed_[q];
+    }
+    if (!c) continue;
+    UpdateSegmentPose(model_, i, ws_.q.data(), &ws_);
+    MassSums& sums = segment_sums_[i];
+    sums = MassSums();
+    sums.p_BoP_B = p_BoP_B_;
+    sums.Add(model_, ws_, i);
+  }
+  q_posed_.assign(ws_.q.data(), ws_.q.data() + ws_.q.size());
+  posed_known_ = true;
 }
 
 void DynamicsEngine::SetInterval(double t0, double t1) {
@@ -48,23 +82,21 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   swung_.Clear();
   swung_moves_.clear();
   posed_.clear();
-  // the whole pose at t0, and the sums of the fixed part about the CoM there; the segments'
-  // velocities in ws_ stay zero (those of the fixed part; the moving bodies' terms are summed
-  // at each evaluation)
-  motion_.Evaluate(t0, ws_.q.data(), ws_.qdot.data());
-  ComputeSegmentPoses(model_, ws_.q.data(), &ws_);
+  // the whole pose at t0; the segments' velocities in ws_ stay zero (those of the fixed part;
+  // the moving bodies' terms are summed at each evaluation)
+  PoseAt(t0);
   if (rigid_) {
-    I_rigid_ = SumMassProperties(model_, ws_).I_Cm_B;
+    MassSums all;
+    all.p_BoP_B = p_BoP_B_;
+    for (int i = 0; i < n; ++i) all.Add(segment_sums_[i]);
+    I_rigid_ = all.Finish().I_Cm_B;
     J_rigid_ = (0.5 * l_ref_) * I_rigid_.inverse();
     return;
   }
-  // the fixed part summed about the whole body's CoM at t0 (a point near the CoM keeps the
-  // parallel-axis shift free of cancellation)
   static_sums_ = MassSums();
-  for (int i = 0; i < n; ++i) static_sums_.p_BoP_B += model_.segment(i).mass * ws_.p_BoScm_B[i];
-  static_sums_.p_BoP_B /= model_.total_mass();
+  static_sums_.p_BoP_B = p_BoP_B_;
   for (int i = 0; i < n; ++i)
-    if (!moves[i]) static_sums_.Add(model_, ws_, i);
+    if (!moves[i]) static_sums_.Add(segment_sums_[i]);
   // A moving segment that is not driven is welded to its parent for the interval: each driven
   // segment carries the welded subtree below it as one composite rigid body (the pike's legs
   // and arms are four bodies, not twelve segments), summed once here in its own frame.
@@ -112,9 +144,9 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   for (int r = 0; r < n; ++r) {
     if (!driven[r]) continue;
     MassSums welded;
-    welded.p_BoP_B = ws_.p_BoSo_B[r];
+    welded.p_BoP_B = p_BoP_B_;
     for (int j = r; j < n; ++j)
-      if (carrier[j] == r) welded.Add(model_, ws_, j);
+      if (carrier[j] == r) welded.Add(segment_sums_[j]);
     const MassProperties body = welded.Finish();
     const Eigen::Matrix3d R_SB = ws_.R_BS[r].transpose();
     Composite c;

@@ -81,6 +81,9 @@ class DynamicsEngine {
   Eigen::Vector3d HalfOmegaOf(const DiveState& x, double t);
   // the right-hand side given Omega_B / 2: operator()'s and StageDerivative's one formula
   static void Derivative(const DiveState& x, const Eigen::Vector3d& W_half, DiveState& dxdt);
+  // the shape at time t into ws_.q and the poses and sums about p_BoP_B_ of the segments whose
+  // pose changed since the last call
+  void PoseAt(double t);
   const InertiaTerms& InertiaAt(double t);
   // InertiaAt for a time not remembered: computed and remembered (InertiaAt's hit stays inline)
   const InertiaTerms& NewInertiaAt(double t);
@@ -111,12 +114,16 @@ class DynamicsEngine {
   const double* nodes_ = nullptr;              // the c last prepared for, and for each stage
   std::array<int, kMaxStages> first_equal_{};  // the first stage with the same node
   Workspace ws_;
+  Eigen::Vector3d p_BoP_B_;             // the reference point of all sums, m, fixed in B
+  std::vector<MassSums> segment_sums_;  // each segment's sums at its pose in ws_, at rest
+  std::vector<double> q_posed_;         // the shape of the poses in ws_
+  bool posed_known_ = false;
   MassSums static_sums_;  // segments fixed relative to B during the interval
 
   // SetInterval's per-segment flags and the common angle's per-limb starts, kept so that
   // setting an interval allocates nothing once the first has sized them
   struct IntervalScratch {
-    std::vector<char> moving, driven, moves, posed, carries_posed;
+    std::vector<char> moving, changed, driven, moves, posed, carries_posed;
     std::vector<int> carrier, swinging;
     std::vector<std::array<double, 3>> from_sign;
   };
