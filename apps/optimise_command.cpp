@@ -273,7 +273,8 @@ int RunOptimise(const OptimiseArgs& a) {
         steps.push_back({{"twists", s.twists},
                          {"min_flight", std::isfinite(s.min_flight) ? nlohmann::json(s.min_flight)
                                                                     : nlohmann::json(nullptr)},
-                         {"lands", s.lands}});
+                         {"lands", s.lands},
+                         {"designed", s.designed}});
       j["twists_tried"] = steps;
     }
     if (r.timing_errors)
@@ -293,8 +294,9 @@ int RunOptimise(const OptimiseArgs& a) {
       design::ObjectiveName(o.objective), r.value);
   for (const design::TwistsStep& s : r.twists_steps)
     std::cout << fmt::format(
-        "  {} twist{:<2}          shortest flight found {}\n", s.twists, s.twists == 1 ? "" : "s",
-        std::isfinite(s.min_flight) ? fmt::format("{:.4f} s", s.min_flight) : std::string("none"));
+        "  {} twist{:<2}          shortest flight found {}{}\n", s.twists, s.twists == 1 ? "" : "s",
+        std::isfinite(s.min_flight) ? fmt::format("{:.4f} s", s.min_flight) : std::string("none"),
+        s.lands && !s.designed ? " (no landing technique designed at the flight time)" : "");
   for (const design::OptimiseParameter& p : r.parameters) {
     const bool angle = std::string(p.unit) == "rad";
     const double k = angle ? 1 / kRadiansPerDegree : 1;

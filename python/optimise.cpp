@@ -91,6 +91,7 @@ py::dict OptimiseDict(design::OptimiseResult& r) {
     q["twists"] = s.twists;
     q["min_flight"] = s.min_flight;
     q["lands"] = s.lands;
+    q["designed"] = s.designed;
     steps.append(q);
   }
   out["twists_tried"] = steps;

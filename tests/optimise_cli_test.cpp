@@ -78,6 +78,31 @@ TEST(OptimiseCli, MinimisingAtFixedTwistsPrintsTheOptimum) {
   std::filesystem::remove_all(dir);
 }
 
+// The command of issue #17 that ended in "the design did not converge" (exit 1): Yeadon's male1
+// with both arms in 3D. It must end in a dive that lands, designed at the flight time.
+TEST(OptimiseCli, YeadonMale1WithBothArmsIn3DEndsInALandingDive) {
+  const auto dir = testing::FreshTempDir("salto_optimise_cli_male1");
+  const std::string out = (dir / "male1.yaml").string();
+  const auto r = RunCommand(Salto(
+      "optimise --body " + std::string(SALTO_SOURCE_DIR) +
+      "/examples/yeadon_male1_1.5_somersaults_2_twists.yaml --somersaults 1.5 --flight-time 1.85 "
+      "--maximise twists --free CB1abduction CA1adduction CB1extension CA1extension --bounds "
+      "CB1abduction=0:180 CA1adduction=-180:20 CB1extension=-180:40 CA1extension=-180:40 "
+      "--threads 0 --json --out " +
+      out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const int n = j["twists"].get<int>();
+  EXPECT_GE(n, 3);  // docs/optimise.md: 3 with the arms in the frontal plane
+  ASSERT_FALSE(j["twists_tried"].empty());
+  EXPECT_TRUE(j["twists_tried"].back()["designed"].get<bool>());
+  const nlohmann::json s = SimulateJson(out, dir);
+  EXPECT_NEAR(s["final"]["somersaults"].get<double>(), 1.5, kLandingTurns);
+  EXPECT_NEAR(std::abs(s["final"]["twists"].get<double>()), n, kLandingTurns);
+  EXPECT_NEAR(s["final"]["tilt_deg"].get<double>(), 0, kLandingDeg);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(OptimiseCli, RobustReportsTheEntryErrorItMinimised) {
   const auto dir = testing::FreshTempDir("salto_optimise_cli_robust");
   const std::string out = (dir / "robust.yaml").string();

@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "design/first_design.hpp"
 #include "salto/design/timing_errors.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
@@ -138,6 +140,7 @@ TEST(Optimise, TheHumanMakesFourTwistsInOneAndAHalfSomersaultsFromTenMetres) {
   ASSERT_FALSE(r.twists_steps.empty());
   EXPECT_EQ(r.twists_steps.back().twists, n);
   EXPECT_TRUE(r.twists_steps.back().lands);
+  EXPECT_TRUE(r.twists_steps.back().designed);
   // the value is the best technique's minimum flight, independently recomputed
   const MinimumFlight f = FindMinimumFlight(HumanBody(), r.technique, 1.5, n);
   EXPECT_NEAR(f.flight_time, r.value, 1e-9);
@@ -171,6 +174,77 @@ TEST(Optimise, AFixedTwistCountNoGlobalPointLandsIsFoundThroughTheKickModel) {
   }
   EXPECT_TRUE(first_design_stage_failed);
   EXPECT_TRUE(used_min_flight);
+}
+
+// The failure shape of Yeadon's male1 with both arms in 3D (docs/optimise.md): every landing
+// technique of the search fails to design at the flight time but a later one. The old last
+// step tried 20 candidates and exited with the first failure ("did not converge"); the first
+// candidate that designs must win, the same one for every thread count.
+TEST(Optimise, TheFinalDesignFallsBackToTheNextLandingTechnique) {
+  const Design real = DesignDive(OneArm(), OneArmTechnique(), {1.5, 2, 1.7});
+  constexpr std::size_t kFailing = 25, kCandidates = 30;
+  for (int threads : {1, 3}) {
+    std::atomic<int> calls = 0;
+    const detail::FirstDesignResult r = detail::FirstDesign(
+        kCandidates,
+        [&](std::size_t i) {
+          ++calls;
+          if (i < kFailing || i % 2 == 0)
+            throw DesignError(DesignError::Kind::kNoConvergence, "candidate " + std::to_string(i));
+          Design d = real;
+          d.l = static_cast<double>(i);
+          return d;
+        },
+        threads);
+    ASSERT_TRUE(r.design.has_value()) << threads;
+    EXPECT_EQ(r.index, 25u);
+    EXPECT_EQ(r.design->l, 25.0);
+    // batches of 8: candidates 0..31 exist only up to 29, so the fourth batch is 24..29
+    EXPECT_EQ(r.tried, kCandidates);
+    EXPECT_EQ(calls.load(), static_cast<int>(kCandidates));
+    ASSERT_TRUE(r.first_error.has_value());
+    EXPECT_STREQ(r.first_error->what(), "candidate 0");
+  }
+  // none designs: no design, the first candidate's error
+  const detail::FirstDesignResult none = detail::FirstDesign(
+      3,
+      [](std::size_t i) -> Design {
+        throw DesignError(DesignError::Kind::kNoConvergence, "candidate " + std::to_string(i));
+      },
+      2);
+  EXPECT_FALSE(none.design.has_value());
+  EXPECT_STREQ(none.first_error->what(), "candidate 0");
+  // the first candidate designs: one batch only
+  std::atomic<int> calls = 0;
+  const detail::FirstDesignResult first = detail::FirstDesign(
+      100,
+      [&](std::size_t) {
+        ++calls;
+        return real;
+      },
+      2);
+  EXPECT_EQ(first.index, 0u);
+  EXPECT_EQ(calls.load(), static_cast<int>(detail::kDesignBatch));
+  EXPECT_FALSE(first.first_error.has_value());
+}
+
+// The search with a small budget (16 global points, local runs of 20): the answer's step says
+// its landing technique was designed at the flight time, and the dive written lands.
+TEST(Optimise, TheMostTwistsAreDesignedAtTheFlightTimeWithASmallBudget) {
+  OptimiseOptions o;
+  o.objective = Objective::kTwists;
+  o.target = {1.5, 0, 1.85};
+  o.free = {"right_shoulder_abduction", "left_shoulder_abduction", "left_hip_abduction"};
+  o.global_points = 16;
+  o.local_evaluations = 20;
+  const OptimiseResult a = Optimise(HumanBody(), HumanTechnique(), o, {1, {}});
+  const OptimiseResult b = Optimise(HumanBody(), HumanTechnique(), o, {3, {}});
+  ASSERT_FALSE(a.twists_steps.empty());
+  EXPECT_TRUE(a.twists_steps.back().designed);
+  EXPECT_EQ(a.twists_steps.back().twists, a.design.target.twists);
+  ExpectLands(a.design.dive, 1.5, a.design.target.twists);
+  EXPECT_EQ(a.design.l, b.design.l);
+  EXPECT_EQ(a.value, b.value);
 }
 
 TEST(Optimise, NoLandingTechniqueSaysWhy) {

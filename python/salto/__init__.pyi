@@ -434,6 +434,7 @@ class TwistsTried:
     twists: int
     min_flight: float
     lands: bool
+    designed: bool
 
 @dataclass(frozen=True)
 class EntryErrorSummary:

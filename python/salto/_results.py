@@ -914,11 +914,15 @@ class TwistsTried:
         The shortest flight found for n twists, s (NaN if none).
     lands : bool
         It fits the flight time.
+    designed : bool
+        A technique that lands n twists was designed at the flight time (when none could be,
+        the search goes on to n - 1).
     """
 
     twists: int
     min_flight: float
     lands: bool
+    designed: bool
 
 
 @_frozen

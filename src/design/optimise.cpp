@@ -13,6 +13,8 @@
 #include <numbers>
 #include <set>
 
+#include "design/first_design.hpp"
+
 namespace salto::design {
 namespace {
 
@@ -494,6 +496,8 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
   int n = options.target.twists;
   std::vector<double> best_x;  // the best technique for the final stage's start
   std::vector<std::pair<double, std::vector<double>>> landing;  // kTwists: (min flight, x)
+  std::optional<Design> designed_at_t;        // kTwists without robust: the final design
+  std::optional<DesignError> design_failure;  // the first design at T that failed
   double best_value = kNaN;
   Layout twist_layout = MakeLayout(base, options, false);
   // the kick model's least somersaults per twist (stage "kick", run once when needed)
@@ -533,17 +537,40 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
     const SearchResult& k = kick_search();
     const double r = k.evaluations[k.best].v.value;
     const int n_kick = std::min(options.max_twists, static_cast<int>(std::ceil(m / r)) - 1);
-    // from the kick bound down: the first n whose best minimum flight fits T is the answer
+    // from the kick bound down: the first n with a technique that lands, whose shortest flight
+    // fits T and (without --robust, which designs in its own stage) whose design at T succeeds
     for (n = n_kick; n >= 1; --n) {
       TwistsStep step;
       landing = landing_at(n, &step);
+      if (!landing.empty() && !robust) {
+        Target target = options.target;
+        target.twists = n;
+        detail::FirstDesignResult first = detail::FirstDesign(
+            landing.size(),
+            [&](std::size_t i) {
+              double split = 0;
+              const Technique t = twist_layout.TechniqueAt(landing[i].second, &split);
+              return DesignDive(body, t, target, options.design);
+            },
+            parallel.threads);
+        step.designed = first.design.has_value();
+        if (step.designed) {
+          landing = {landing[first.index]};
+          designed_at_t.emplace(std::move(*first.design));
+        } else if (!design_failure) {
+          design_failure = first.first_error;
+        }
+      } else {
+        step.designed = !landing.empty();
+      }
       steps.push_back(step);
-      if (!landing.empty()) {
+      if (step.designed) {
         best_x = landing.front().second;
         best_value = landing.front().first;
         break;
       }
     }
+    if (n < 1 && design_failure) throw *design_failure;
     if (n < 1) {
       std::string tried;
       for (const TwistsStep& s : steps)
@@ -612,21 +639,7 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
   DesignOptions d = options.design;
   d.split = split;
   if (options.objective == Objective::kTwists && !robust) {
-    // a minimum flight below T promises a dive at T; should the design at T still fail, the
-    // next shortest flights are tried (at most kDesignTries), then the first failure reported
-    constexpr size_t kDesignTries = 20;
-    std::optional<DesignError> first;
-    for (size_t i = 0; i < std::min(kDesignTries, landing.size()) && !result; ++i) {
-      technique = layout.TechniqueAt(landing[i].second, &split);
-      try {
-        result.emplace(DesignDive(body, technique, target, d));
-        x = landing[i].second;
-        value = landing[i].first;
-      } catch (const DesignError& e) {
-        if (!first) first = e;
-      }
-    }
-    if (!result) throw *first;
+    result.emplace(std::move(*designed_at_t));  // designed in the search for n
   } else {
     result.emplace(DesignDive(body, technique, target, d));
   }

@@ -124,6 +124,10 @@ struct TwistsStep {
   int twists = 0;         ///< n
   double min_flight = 0;  ///< s, the best minimum flight found (NaN if none)
   bool lands = false;     ///< min_flight <= the flight time
+  /// A technique that lands n twists was designed at the flight time (without robust_sigma the
+  /// landing techniques are designed at T in order of min_flight until one succeeds; with
+  /// robust_sigma, where the final stage designs, equal to lands).
+  bool designed = false;
 };
 
 /// The optimum.
@@ -150,7 +154,9 @@ struct OptimiseResult {
 /// search goes on). The result is the same for every parallel.threads. Throws DesignError:
 /// kBadRequest for invalid options (OptimiseOptions::IsValid's reason), kNoTwist when no
 /// technique in the ranges starts a twisting orbit, kFlightTooShort when none lands (the
-/// message gives the shortest flights found).
+/// message gives the shortest flights found). With kTwists, an n whose landing techniques all
+/// fail to design at the flight time gives way to n - 1 (TwistsStep::designed); the first such
+/// failure is thrown only when no n designs.
 OptimiseResult Optimise(const BodyModel& body, const Technique& base,
                         const OptimiseOptions& options, const ParallelOptions& parallel = {});
 
