@@ -29,6 +29,7 @@ struct OptimiseArgs {
   std::string code, direction;
   double flight_time = 0;
   std::string maximise, minimise;
+  std::string move_timing = "shared";
   std::vector<std::string> free, bounds;
   double robust_ms = 0;
   design::OptimiseOptions options;
@@ -140,6 +141,7 @@ std::string CommandOf(const OptimiseArgs& a) {
     c += fmt::format(" --min-move-time {}", o.min_move_time);
   if (o.max_move_time != defaults.max_move_time)
     c += fmt::format(" --max-move-time {}", o.max_move_time);
+  if (a.move_timing != "shared") c += " --move-timing " + a.move_timing;
   if (o.global_points != defaults.global_points)
     c += fmt::format(" --global-points {}", o.global_points);
   if (o.local_starts != defaults.local_starts)
@@ -177,6 +179,7 @@ int RunOptimise(const OptimiseArgs& a) {
                                a.flight_time));
   o.target = TargetOf(a, o.objective != design::Objective::kTwists);
   o.robust_sigma = a.robust_ms * 1e-3;
+  o.move_timing = design::MoveTimingNamed(a.move_timing).value();
   o.free = a.free;
   for (const std::string& b : a.bounds) o.bounds.push_back(ParseBounds(b));
 
@@ -223,12 +226,17 @@ int RunOptimise(const OptimiseArgs& a) {
 
   std::string technique;
   for (const design::ShapeChange& c : r.technique.changes)
-    technique += fmt::format("{}{} {:.3f} -> {:.3f} deg", technique.empty() ? "" : ", ",
-                             c.coordinate, c.from / kRadiansPerDegree, c.to / kRadiansPerDegree);
+    if (c.from != c.to || r.technique.start.empty())
+      technique += fmt::format("{}{} {:.3f} -> {:.3f} deg", technique.empty() ? "" : ", ",
+                               c.coordinate, c.from / kRadiansPerDegree, c.to / kRadiansPerDegree);
+  for (const design::ActionMove& m : r.technique.start)
+    technique +=
+        fmt::format("{}{} -> {:.3f} deg at {:.6f} s for {:.6f} s", technique.empty() ? "" : ", ",
+                    m.coordinate, m.to / kRadiansPerDegree, m.at, m.duration);
   const design::Timings& t = d.timings;
   const std::string header = fmt::format(
       "# Optimised by `{}` (docs/optimise.md): {} {}, {} evaluations.\n"
-      "# {} somersaults{} with {} twist{} in {} s; moves of {:.6f} s: {}.\n"
+      "# {} somersaults{} with {} twist{} in {} s; moves{}: {}.\n"
       "# l = {:.9f} kg m^2/s; tau1 = {:.9f}, tau2 = {:.9f}, tau3 = {:.9f}, tau4 = {:.9f}, "
       "tau5 = {:.9f} s.\n"
       "# Checked with salto simulate: somersault error {:.2e} rad, twist error {:.2e} rad, off "
@@ -236,8 +244,12 @@ int RunOptimise(const OptimiseArgs& a) {
       CommandOf(a), o.objective == design::Objective::kTwists ? "maximise" : "minimise",
       design::ObjectiveName(o.objective), r.evaluations, m,
       d.target.direction == design::SomersaultDirection::kBackward ? " backward" : "", n,
-      n == 1 ? "" : "s", d.target.flight_time, r.technique.move_time, technique, d.l, t.tau1,
-      t.tau2, t.tau3, t.tau4, t.tau5, d.somersault_error, d.twist_error, d.off_axis);
+      n == 1 ? "" : "s", d.target.flight_time,
+      o.move_timing == design::MoveTiming::kShared
+          ? fmt::format(" of {:.6f} s", r.technique.move_time)
+          : std::string(),
+      technique, d.l, t.tau1, t.tau2, t.tau3, t.tau4, t.tau5, d.somersault_error, d.twist_error,
+      d.off_axis);
   namespace fs = std::filesystem;
   const std::string relative_body =
       body_file.empty()
@@ -366,6 +378,10 @@ void RegisterOptimise(CLI::App& app, std::vector<Command>* commands) {
   cmd->add_option("--max-move-time", o.max_move_time,
                   fmt::format("longest move, s (default {:g})", o.max_move_time))
       ->check(NumberIn(1e-3, 2));
+  cmd->add_option("--move-timing", args->move_timing,
+                  "shared: one move time for all free coordinates (default); each: every free "
+                  "coordinate's move has its own start and duration (docs/optimise.md)")
+      ->check(CLI::IsMember({"shared", "each"}));
   cmd->add_option("--global-points", o.global_points,
                   "points of the global stage (default 8 (d + 1) for d parameters)")
       ->transform(WholeNumberIn(0, 100000));

@@ -49,9 +49,14 @@ py::dict OptimiseDict(design::OptimiseResult& r) {
     parameters.append(q);
   }
   out["parameters"] = parameters;
+  // (coordinate, from, to) of each coordinate: its own move's end where it moves on its own
   py::list moves;
-  for (const design::ShapeChange& c : r.technique.changes)
-    moves.append(py::make_tuple(c.coordinate, c.from, c.to));
+  for (const design::ShapeChange& c : r.technique.changes) {
+    double to = c.to;
+    for (const design::ActionMove& m : r.technique.start)
+      if (m.coordinate == c.coordinate) to = m.to;
+    moves.append(py::make_tuple(c.coordinate, c.from, to));
+  }
   out["technique"] = moves;
   out["move_time"] = r.technique.move_time;
   // the history as columns
@@ -123,6 +128,7 @@ void RegisterOptimise(py::module_& m) {
     defaults["somersaults"] = o.target.somersaults;
     defaults["min_move_time"] = o.min_move_time;
     defaults["max_move_time"] = o.max_move_time;
+    defaults["move_timing"] = design::MoveTimingName(o.move_timing);
     defaults["samples"] = o.robust_samples;
     defaults["seed"] = o.seed;
     defaults["global_points"] = o.global_points;
@@ -139,7 +145,7 @@ void RegisterOptimise(py::module_& m) {
          const std::vector<std::tuple<std::string, double, double>>& bounds, double robust_ms,
          int robust_samples, double min_move_time, double max_move_time, int global_points,
          int local_starts, int local_evaluations, std::uint64_t seed, bool backward, int threads,
-         py::object progress) {
+         py::object progress, const std::string& move_timing) {
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         const ResolvedBody body = ResolveBody(body_arg);
         const design::Technique base =
@@ -163,6 +169,11 @@ void RegisterOptimise(py::module_& m) {
         for (const auto& [c, lo, hi] : bounds) o.bounds.push_back({c, {lo, hi}});
         o.robust_sigma = robust_ms * 1e-3;
         o.robust_samples = robust_samples;
+        const std::optional<design::MoveTiming> timing = design::MoveTimingNamed(move_timing);
+        if (!timing)
+          throw py::value_error("move_timing: found '" + move_timing +
+                                "'; expected shared or each");
+        o.move_timing = *timing;
         o.min_move_time = min_move_time;
         o.max_move_time = max_move_time;
         o.global_points = global_points;
@@ -181,7 +192,8 @@ void RegisterOptimise(py::module_& m) {
       py::arg("objective"), py::arg("free"), py::arg("bounds"), py::arg("robust_ms"),
       py::arg("robust_samples"), py::arg("min_move_time"), py::arg("max_move_time"),
       py::arg("global_points"), py::arg("local_starts"), py::arg("local_evaluations"),
-      py::arg("seed"), py::arg("backward"), py::arg("threads"), py::arg("progress"));
+      py::arg("seed"), py::arg("backward"), py::arg("threads"), py::arg("progress"),
+      py::arg("move_timing"));
 }
 
 }  // namespace salto::python

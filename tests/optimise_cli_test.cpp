@@ -172,6 +172,8 @@ TEST(OptimiseCli, BadRequestsExitTwoAndWriteNothing) {
       {"--somersaults 1.5 --twists 2 --minimise momentum --free right_arm_abduction "
        "--min-move-time 0.9 --max-move-time 0.5",
        "move times"},
+      {"--somersaults 1.5 --maximise twists --free right_arm_abduction --move-timing own",
+       "--move-timing"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = RunCommand(Salto(base + args));

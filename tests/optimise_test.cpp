@@ -126,6 +126,98 @@ TEST(Optimise, TheEffortsClosedFormIsTheIntegralOfTheSquaredJointRates) {
   }
 }
 
+// Moves of their own timing (MoveTiming::kEach): the start action's moves scaled to tau2, the
+// stop action's (the start mirrored, or its own) to tau4; the same quadrature of the rates.
+TEST(Optimise, TheEffortOfMovesWithTheirOwnTimingIsTheIntegralOfTheSquaredJointRates) {
+  for (bool own_stop : {false, true}) {
+    Technique t = HumanTechnique(0.2);
+    t.start = {{"left_hip_abduction", -0.3, 0.15, 0.25, Profile::kQuintic},
+               {"right_elbow_flexion", 0.8, 0.0, 0.3, Profile::kCosine}};
+    if (own_stop)
+      t.stop = {{"right_shoulder_abduction", kPi, 0.0, 0.3, Profile::kCosine},
+                {"left_hip_abduction", 0.0, 0.1, 0.2, Profile::kCosine},
+                {"right_elbow_flexion", 0.0, 0.05, 0.15, Profile::kQuintic}};
+    std::string why;
+    ASSERT_TRUE(t.IsValid(HumanBody(), &why)) << why;
+    const double tau2 = 0.5, tau4 = 0.36;  // the actions' own lengths are 0.4 and 0.4 or 0.3
+    const Timings timings{0.1, tau2, 0.5, tau4, 0.2};
+    const Dive d = BuildDive(HumanBody(), t, 70, timings, "effort");
+    // midpoint rule as above; the rates are continuous (cosine and quintic moves), so the
+    // kinks of the squared rate inside an action cost O(dt^2) too
+    const double ends[] = {0, 0.1, 0.1 + tau2, 0.6 + tau2, 0.6 + tau2 + tau4, 0.8 + tau2 + tau4};
+    std::vector<double> q(HumanBody().num_coordinates()), qdot(q.size());
+    double sum = 0;
+    for (int k = 0; k + 1 < 6; ++k) {
+      const int steps = 20000;
+      const double dt = (ends[k + 1] - ends[k]) / steps;
+      for (int i = 0; i < steps; ++i) {
+        d.motion.Evaluate(ends[k] + (i + 0.5) * dt, q.data(), qdot.data());
+        for (double v : qdot) sum += v * v * dt;
+      }
+    }
+    EXPECT_NEAR(Effort(t, tau2, tau4), sum, 1e-6 * sum) << own_stop;
+  }
+}
+
+// Each move's own start and duration as parameters: the technique found is what its parameters
+// say, it lands, no worse than the base technique, the same for every thread count.
+TEST(Optimise, MovesOfTheirOwnTimingAreParametersAndTheResultDoesNotDependOnTheThreads) {
+  OptimiseOptions o;
+  o.objective = Objective::kEffort;
+  o.target = {1.5, 2, 1.85};
+  o.free = {"right_shoulder_abduction", "left_shoulder_abduction"};
+  o.move_timing = MoveTiming::kEach;
+  o.global_points = 12;
+  o.local_starts = 1;
+  o.local_evaluations = 25;
+  const OptimiseResult a = Optimise(HumanBody(), HumanTechnique(), o, {1, {}});
+  const OptimiseResult b = Optimise(HumanBody(), HumanTechnique(), o, {3, {}});
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].x, b.history[i].x) << i;
+    EXPECT_EQ(a.history[i].feasible, b.history[i].feasible) << i;
+    if (a.history[i].feasible) {
+      EXPECT_EQ(a.history[i].objective, b.history[i].objective) << i;
+    }
+  }
+  EXPECT_EQ(a.value, b.value);
+  std::vector<std::string> names;
+  for (const OptimiseParameter& p : a.parameters) names.push_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "right_shoulder_abduction.to", "shoulder_abduction.from",
+                       "left_shoulder_abduction.to", "right_shoulder_abduction.duration",
+                       "left_shoulder_abduction.duration", "left_shoulder_abduction.at"}));
+  // durations within the bounds, and the start moves carry them (the earliest at 0)
+  const double right = a.parameters[3].value, left = a.parameters[4].value,
+               offset = a.parameters[5].value;
+  EXPECT_GE(std::min(right, left), o.min_move_time);
+  EXPECT_LE(std::max(right, left), o.max_move_time);
+  ASSERT_EQ(a.technique.start.size(), 2u);
+  for (const ShapeChange& c : a.technique.changes) EXPECT_EQ(c.from, c.to) << c.coordinate;
+  const ActionMove& r = a.technique.start[0];
+  const ActionMove& l = a.technique.start[1];
+  EXPECT_EQ(r.coordinate, "right_shoulder_abduction");
+  EXPECT_EQ(r.duration, right);
+  EXPECT_EQ(l.duration, left);
+  EXPECT_NEAR(l.at - r.at, offset, 1e-15);
+  EXPECT_EQ(std::min(l.at, r.at), 0.0);
+  ExpectLands(a.design.dive, 1.5, 2);
+  EXPECT_NEAR(a.value, Effort(a.technique, a.design.timings.tau2, a.design.timings.tau4),
+              1e-12 * a.value);
+  // the base technique (the preset's one move, at = 0, equal durations) is the first point
+  const Design preset = DesignDive(HumanBody(), HumanTechnique(), o.target);
+  EXPECT_LE(a.value, Effort(HumanTechnique(), preset.timings.tau2, preset.timings.tau4));
+  // the shared timing's search comes first and its optimum is a point of the own timings'
+  // search: no worse than it, up to the rounding of the same motion written as start moves
+  OptimiseOptions shared_options = o;
+  shared_options.move_timing = MoveTiming::kShared;
+  const OptimiseResult shared = Optimise(HumanBody(), HumanTechnique(), shared_options, {1, {}});
+  ASSERT_GT(a.history.size(), shared.history.size());
+  for (size_t i = 0; i < shared.history.size(); ++i)
+    EXPECT_EQ(a.history[i].stage, "shared_" + shared.history[i].stage) << i;
+  EXPECT_LE(a.value, shared.value * (1 + 1e-9));
+}
+
 // The check of the issue: the most twists in 1.5 somersaults and 1.85 s for the human, with
 // the arms in the frontal plane and the left leg free to cross.
 TEST(Optimise, TheHumanMakesFourTwistsInOneAndAHalfSomersaultsFromTenMetres) {

@@ -706,7 +706,8 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
              min_move_time=_OPTIMISE["min_move_time"], max_move_time=_OPTIMISE["max_move_time"],
              global_points=_OPTIMISE["global_points"], local_starts=_OPTIMISE["local_starts"],
              local_evaluations=_OPTIMISE["local_evaluations"], seed=_OPTIMISE["seed"],
-             backward=False, threads=_OPTIMISE["threads"], progress=None):
+             backward=False, threads=_OPTIMISE["threads"], progress=None,
+             move_timing=_OPTIMISE["move_timing"]):
     """Optimise the technique of a twisting somersault, as `salto optimise` (docs/optimise.md).
 
     Parameters
@@ -734,7 +735,7 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
     samples : int, optional
         Monte Carlo samples per candidate.
     min_move_time, max_move_time : float, optional
-        The move time's range, s.
+        The move time's range, s (every move's duration with move_timing="each").
     global_points, local_starts, local_evaluations, seed : int, optional
         The search (0 global points: 8 (d + 1)).
     backward : bool, optional
@@ -743,6 +744,10 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
         Worker threads; 0 one per core. The result does not depend on it.
     progress : None, bool or callable, optional
         As for simulate_many (counts evaluations).
+    move_timing : "shared" or "each", optional
+        One move time for all free coordinates (parameter "move_time"), or each free
+        coordinate's move its own duration ("COORD.duration") and start relative to the first
+        free coordinate's ("COORD.at"), as --move-timing.
 
     Returns
     -------
@@ -771,6 +776,8 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
         raise ValueError("maximise='twists' searches the twists: leave out twists")
     if objective != "twists" and twists is None:
         raise ValueError("minimise and robust optimise at fixed twists: give twists")
+    if move_timing not in ("shared", "each"):
+        raise ValueError(f"move_timing: found {move_timing!r}; expected 'shared' or 'each'")
     if isinstance(free, str):
         free = [free]
     deg = _math.pi / 180
@@ -782,7 +789,8 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
             body, float(somersaults), int(twists or 0), float(flight_time), objective,
             [str(c) for c in free], ranges, float(robust or 0.0), int(samples),
             float(min_move_time), float(max_move_time), int(global_points), int(local_starts),
-            int(local_evaluations), int(seed), bool(backward), int(threads), callback)
+            int(local_evaluations), int(seed), bool(backward), int(threads), callback,
+            move_timing)
 
     return _build(OptimiseResult, _run_with_progress(progress, "optimise", run))
 

@@ -532,4 +532,5 @@ def optimise(body: _Body = "one_arm_diver", somersaults: float = 1.5, twists: in
              robust: float | None = None, samples: int = 32, min_move_time: float = 0.2,
              max_move_time: float = 0.5, global_points: int = 0, local_starts: int = 2,
              local_evaluations: int = 80, seed: int = 1, backward: bool = False,
-             threads: int = 0, progress: _Progress = None) -> OptimiseResult: ...
+             threads: int = 0, progress: _Progress = None,
+             move_timing: Literal["shared", "each"] = "shared") -> OptimiseResult: ...

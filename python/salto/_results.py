@@ -854,9 +854,10 @@ class OptimiseParameter:
     ----------
     name : str
         "right_shoulder_abduction.to", "shoulder_abduction.from" (a left-right pair's shared
-        start), "move_time" or "split".
+        start), "move_time" or "split"; with move_timing="each" also "COORD.duration" and
+        "COORD.at" (a move's start relative to the first free coordinate's).
     value, lo, hi : float
-        The value and its range: rad for angles, s for move_time, a share for split.
+        The value and its range: rad for angles, s for times, a share for split.
     unit : str
         "rad", "s" or "share".
     """
@@ -970,9 +971,10 @@ class OptimiseResult:
     parameters : list of OptimiseParameter
         At the optimum.
     technique : list of (str, float, float)
-        The best technique: (coordinate, from, to), rad.
+        The best technique: (coordinate, from, to), rad (with move_timing="each" each move's
+        start and duration are in parameters).
     move_time : float
-        Its move time, s.
+        Its move time, s (with move_timing="each", that of coordinates that are not free).
     history : OptimiseHistory
         Every evaluation.
     twists_tried : list of TwistsTried

@@ -53,7 +53,7 @@ const ShapeChange* FindChange(const Technique& t, const std::string& c) {
 
 // How the parameter vector x maps onto a technique (and the split).
 struct Layout {
-  enum class Kind { kTo, kFrom, kMoveTime, kSplit };
+  enum class Kind { kTo, kFrom, kMoveTime, kSplit, kDuration, kAt };
   struct Slot {
     Kind kind;
     std::vector<std::string> coordinates;  // the coordinates it sets (two for a shared from)
@@ -62,6 +62,9 @@ struct Layout {
   std::vector<Slot> slots;
   std::vector<OptimiseParameter> parameters;  // with the initial values
   double fixed_split = 0;
+  bool each = false;              // MoveTiming::kEach: the free coordinates' moves in `start`
+  std::vector<std::string> free;  // the free coordinates, in order
+  bool fixed_moves = false;       // a coordinate that is not free moves (over move_time)
 
   int size() const { return static_cast<int>(slots.size()); }
 
@@ -69,6 +72,10 @@ struct Layout {
   Technique TechniqueAt(const std::vector<double>& x, double* split) const {
     Technique t = base;
     *split = fixed_split;
+    std::vector<double> at(free.size(), 0.0), duration(free.size(), base.move_time);
+    auto index = [&](const std::string& c) {
+      return std::find(free.begin(), free.end(), c) - free.begin();
+    };
     for (size_t i = 0; i < slots.size(); ++i) {
       const Slot& s = slots[i];
       switch (s.kind) {
@@ -78,6 +85,12 @@ struct Layout {
         case Kind::kSplit:
           *split = x[i];
           break;
+        case Kind::kDuration:
+          duration[index(s.coordinates[0])] = x[i];
+          break;
+        case Kind::kAt:
+          at[index(s.coordinates[0])] = x[i];
+          break;
         case Kind::kTo:
         case Kind::kFrom:
           for (ShapeChange& c : t.changes)
@@ -86,6 +99,20 @@ struct Layout {
               (s.kind == Kind::kTo ? c.to : c.from) = x[i];
           break;
       }
+    }
+    if (each) {
+      // each free coordinate that changes moves on its own in the start action; the action
+      // starts with its earliest move (or with the fixed coordinates' moves at 0)
+      double earliest = fixed_moves ? 0.0 : std::numeric_limits<double>::infinity();
+      for (size_t k = 0; k < free.size(); ++k)
+        for (const ShapeChange& c : t.changes)
+          if (c.coordinate == free[k] && c.to != c.from) earliest = std::min(earliest, at[k]);
+      for (size_t k = 0; k < free.size(); ++k)
+        for (ShapeChange& c : t.changes)
+          if (c.coordinate == free[k] && c.to != c.from) {
+            t.start.push_back({c.coordinate, c.to, at[k] - earliest, duration[k], t.profile});
+            c.to = c.from;
+          }
     }
     return t;
   }
@@ -115,7 +142,11 @@ Layout MakeLayout(const Technique& base, const OptimiseOptions& o, bool with_spl
   Layout layout;
   layout.base = base;
   layout.fixed_split = o.design.split;
+  layout.each = o.move_timing == MoveTiming::kEach;
+  layout.free = o.free;
   const std::set<std::string> free(o.free.begin(), o.free.end());
+  for (const ShapeChange& c : base.changes)
+    layout.fixed_moves = layout.fixed_moves || (c.from != c.to && !free.count(c.coordinate));
   for (const std::string& c : o.free) {
     if (FindChange(layout.base, c)) continue;
     // a coordinate the base holds at 0: it starts where its partner starts (a symmetric S0)
@@ -139,9 +170,24 @@ Layout MakeLayout(const Technique& base, const OptimiseOptions& o, bool with_spl
       layout.parameters.push_back({name, lo, hi, std::clamp(s->from, lo, hi), "rad"});
     }
   }
-  layout.slots.push_back({Layout::Kind::kMoveTime, {}});
-  layout.parameters.push_back({"move_time", o.min_move_time, o.max_move_time,
-                               std::clamp(base.move_time, o.min_move_time, o.max_move_time), "s"});
+  const double base_time = std::clamp(base.move_time, o.min_move_time, o.max_move_time);
+  if (layout.each) {
+    // each move's duration, and its start relative to the first free coordinate's: at most one
+    // longest move apart, so that two moves can follow each other or overlap in any way
+    for (size_t k = 0; k < o.free.size(); ++k) {
+      const std::string& c = o.free[k];
+      layout.slots.push_back({Layout::Kind::kDuration, {c}});
+      layout.parameters.push_back(
+          {c + ".duration", o.min_move_time, o.max_move_time, base_time, "s"});
+      if (k == 0) continue;
+      layout.slots.push_back({Layout::Kind::kAt, {c}});
+      layout.parameters.push_back({c + ".at", -o.max_move_time, o.max_move_time, 0.0, "s"});
+    }
+  }
+  if (!layout.each || layout.fixed_moves) {
+    layout.slots.push_back({Layout::Kind::kMoveTime, {}});
+    layout.parameters.push_back({"move_time", o.min_move_time, o.max_move_time, base_time, "s"});
+  }
   if (with_split) {
     layout.slots.push_back({Layout::Kind::kSplit, {}});
     layout.parameters.push_back({"split", 0, 1, o.design.split, "share"});
@@ -178,7 +224,9 @@ struct Problem {
         if (!k.twisting || !std::isfinite(k.rotation)) return {};
         const double per_twist = k.rotation / (2 * kPi);  // somersaults per twist, kick limit
         if (stage == Stage::kKick) return {per_twist > 0, per_twist};
-        if (twists * per_twist >= options.target.somersaults) return {};
+        // the kick model's rate is that of the straight path S0 -> S1; moves of their own timing
+        // take another path, so with MoveTiming::kEach it bounds nothing
+        if (!layout.each && twists * per_twist >= options.target.somersaults) return {};
         const MinimumFlight f = FindMinimumFlight(body, t, options.target.somersaults, twists,
                                                   options.design, options.target.direction);
         return {std::isfinite(f.flight_time), f.flight_time};
@@ -399,13 +447,62 @@ std::optional<Objective> ObjectiveNamed(std::string_view name) {
   return std::nullopt;
 }
 
-double Effort(const Technique& technique, double tau2, double tau4) {
-  const double c = technique.profile == Profile::kCosine    ? kPi * kPi / 8
-                   : technique.profile == Profile::kQuintic ? 10.0 / 7
-                                                            : 1.0;
+namespace {
+
+// c_p of a profile: int_0^1 (dp/ds)^2 ds for the move's shape p(s)
+double ProfileConstant(Profile p) {
+  return p == Profile::kCosine ? kPi * kPi / 8 : p == Profile::kQuintic ? 10.0 / 7 : 1.0;
+}
+
+// sum c_p d^2 / D over the moves of an action (in order of their starts per coordinate) from the
+// angles in *angle, which it moves on; `scale` stretches every duration
+double ActionEffort(std::vector<ActionMove> moves, double scale,
+                    std::vector<std::pair<std::string, double>>* angle) {
+  std::stable_sort(moves.begin(), moves.end(),
+                   [](const ActionMove& a, const ActionMove& b) { return a.at < b.at; });
   double sum = 0;
-  for (const ShapeChange& s : technique.changes) sum += (s.to - s.from) * (s.to - s.from);
-  return c * sum * (1 / tau2 + 1 / tau4);
+  for (const ActionMove& m : moves) {
+    auto it = std::find_if(angle->begin(), angle->end(),
+                           [&](const auto& a) { return a.first == m.coordinate; });
+    if (it == angle->end()) it = angle->insert(angle->end(), {m.coordinate, 0.0});
+    const double d = m.to - it->second;
+    sum += ProfileConstant(m.profile) * d * d / (m.duration * scale);
+    it->second = m.to;
+  }
+  return sum;
+}
+
+}  // namespace
+
+double Effort(const Technique& technique, double tau2, double tau4) {
+  if (technique.start.empty() && technique.stop.empty()) {
+    double sum = 0;
+    for (const ShapeChange& s : technique.changes) sum += (s.to - s.from) * (s.to - s.from);
+    return ProfileConstant(technique.profile) * sum * (1 / tau2 + 1 / tau4);
+  }
+  // the start action as moves (the changes over move_time at 0), then the stop action: its
+  // own, or the start mirrored, whose moves have the start's sizes and durations
+  std::vector<ActionMove> start = technique.start;
+  std::vector<std::pair<std::string, double>> angle;
+  for (const ShapeChange& c : technique.changes) {
+    angle.push_back({c.coordinate, c.from});
+    if (c.to != c.from)
+      start.push_back({c.coordinate, c.to, 0, technique.move_time, technique.profile});
+  }
+  const double start_length = technique.StartDuration();
+  const double first = ActionEffort(start, tau2 / start_length, &angle);
+  if (technique.stop.empty()) return first * (1 + tau2 / tau4);
+  return first + ActionEffort(technique.stop, tau4 / technique.StopDuration(), &angle);
+}
+
+const char* MoveTimingName(MoveTiming timing) {
+  return timing == MoveTiming::kShared ? "shared" : "each";
+}
+
+std::optional<MoveTiming> MoveTimingNamed(std::string_view name) {
+  for (MoveTiming t : {MoveTiming::kShared, MoveTiming::kEach})
+    if (name == MoveTimingName(t)) return t;
+  return std::nullopt;
 }
 
 bool OptimiseOptions::IsValid(const BodyModel& body, const Technique& base,
@@ -500,6 +597,42 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
   std::optional<DesignError> design_failure;  // the first design at T that failed
   double best_value = kNaN;
   Layout twist_layout = MakeLayout(base, options, false);
+  // With moves of their own timing, the shared timing is a point of the larger space: its
+  // optimum, searched first, is added to every stage's global points, so that the own timings
+  // start from it (and end no worse than it wherever the later search keeps it).
+  std::optional<OptimiseResult> shared;
+  if (options.move_timing == MoveTiming::kEach) {
+    OptimiseOptions o = options;
+    o.move_timing = MoveTiming::kShared;
+    try {
+      shared.emplace(Optimise(body, base, o, {parallel.threads, {}}));
+      for (OptimiseEvaluation& e : shared->history) {
+        e.stage = "shared_" + e.stage;
+        history.push_back(std::move(e));
+      }
+    } catch (const DesignError&) {
+      // no shared timing lands: the own timings search alone
+    }
+  }
+  // the shared optimum in a layout of the own timings (durations its move time, offsets 0)
+  auto shared_point = [&](const Layout& L) {
+    std::vector<std::vector<double>> points;
+    if (!shared) return points;
+    double move_time = base.move_time;
+    for (const OptimiseParameter& q : shared->parameters)
+      if (q.name == "move_time") move_time = q.value;
+    std::vector<double> x;
+    for (const OptimiseParameter& q : L.parameters) {
+      double v = q.value;
+      for (const OptimiseParameter& r : shared->parameters)
+        if (r.name == q.name) v = r.value;
+      if (EndsWith(q.name, ".duration")) v = move_time;
+      if (EndsWith(q.name, ".at")) v = 0;
+      x.push_back(std::clamp(v, q.lo, q.hi));
+    }
+    points.push_back(x);
+    return points;
+  };
   // the kick model's least somersaults per twist (stage "kick", run once when needed)
   std::optional<SearchResult> kick;
   auto kick_search = [&]() -> const SearchResult& {
@@ -518,7 +651,9 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
   auto landing_at = [&](int twists, TwistsStep* step) {
     const SearchResult& k = kick_search();
     Problem p{body, options, twist_layout, Stage::kMinFlight, twists, options.objective};
-    const SearchResult s = Search(p, {k.evaluations[k.best].x}, parallel, &progress);
+    std::vector<std::vector<double>> extra = {k.evaluations[k.best].x};
+    for (auto& x : shared_point(twist_layout)) extra.push_back(std::move(x));
+    const SearchResult s = Search(p, extra, parallel, &progress);
     Record(s, Stage::kMinFlight, twists, &history);
     *step = {twists, kNaN, false};
     if (s.best >= 0) {
@@ -536,7 +671,9 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
     // the kick model's least somersaults per twist bounds n from above: n r < m
     const SearchResult& k = kick_search();
     const double r = k.evaluations[k.best].v.value;
-    const int n_kick = std::min(options.max_twists, static_cast<int>(std::ceil(m / r)) - 1);
+    // with moves of their own timing the straight path's bound is a guess: one more is tried
+    const int n_kick = std::min(
+        options.max_twists, static_cast<int>(std::ceil(m / r)) - 1 + (twist_layout.each ? 1 : 0));
     // from the kick bound down: the first n with a technique that lands, whose shortest flight
     // fits T and (without --robust, which designs in its own stage) whose design at T succeeds
     for (n = n_kick; n >= 1; --n) {
@@ -601,6 +738,7 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
       if (objective == Objective::kEntryError) start.push_back(options.design.split);
       extra.push_back(start);
     }
+    for (auto& x : shared_point(layout)) extra.push_back(std::move(x));
     Problem p{body, options, layout, Stage::kDesign, n, objective};
     SearchResult s = Search(p, extra, parallel, &progress);
     Record(s, Stage::kDesign, n, &history);

@@ -60,6 +60,24 @@ const char* ObjectiveName(Objective objective);
 /// The objective of a name (as ObjectiveName gives it), or nullopt.
 std::optional<Objective> ObjectiveNamed(std::string_view name);
 
+/// How the free coordinates' moves are timed.
+enum class MoveTiming {
+  /// One move time for all (Technique::move_time, the parameter "move_time"): every free
+  /// coordinate starts at the start of the action and moves for as long (the paper's one move).
+  kShared,
+  /// Each free coordinate's move its own (Technique::start, ActionMove): a duration
+  /// ("COORD.duration", min_move_time .. max_move_time) and, for every free coordinate after
+  /// the first, a start relative to the first one's ("COORD.at", -max_move_time ..
+  /// max_move_time); the action starts with its earliest move. The stop action is the start
+  /// mirrored in time. The shared timing's optimum is searched first and added to the global
+  /// points of every later stage.
+  kEach,
+};
+/// A move timing's name ("shared", "each").
+const char* MoveTimingName(MoveTiming timing);
+/// The move timing of a name (as MoveTimingName gives it), or nullopt.
+std::optional<MoveTiming> MoveTimingNamed(std::string_view name);
+
 /// The options of Optimise.
 struct OptimiseOptions {
   Objective objective = Objective::kTwists;  ///< what to optimise
@@ -71,8 +89,9 @@ struct OptimiseOptions {
   std::vector<std::string> free;
   /// Joint ranges replacing the defaults, by coordinate, rad.
   std::vector<std::pair<std::string, JointRange>> bounds;
-  double min_move_time = 0.2;  ///< s, the shortest move
+  double min_move_time = 0.2;  ///< s, the shortest move (every move's duration with kEach)
   double max_move_time = 0.5;  ///< s, the longest move
+  MoveTiming move_timing = MoveTiming::kShared;  ///< one move time, or each move's own
   /// With kTwists: the technique for the largest n minimises the expected entry error under
   /// timing errors of this standard deviation (s) instead of the minimum flight; 0: off. For
   /// kEntryError, the size of the errors (> 0).
@@ -97,18 +116,21 @@ struct OptimiseOptions {
 
 /// One free parameter, in the units of its kind.
 struct OptimiseParameter {
-  std::string name;  ///< "right_shoulder_abduction.to", "shoulder_abduction.from", "move_time"
-  double lo = 0;     ///< the lower end of its range, in `unit`
-  double hi = 0;     ///< the upper end of its range, in `unit`
-  double value = 0;  ///< the value, in `unit`
-  const char* unit = "rad";  ///< "rad" for angles, "s" for move_time, "share" for split
+  /// "right_shoulder_abduction.to", "shoulder_abduction.from", "move_time", and with
+  /// MoveTiming::kEach "right_shoulder_abduction.duration", "left_shoulder_abduction.at"
+  std::string name;
+  double lo = 0;             ///< the lower end of its range, in `unit`
+  double hi = 0;             ///< the upper end of its range, in `unit`
+  double value = 0;          ///< the value, in `unit`
+  const char* unit = "rad";  ///< "rad" for angles, "s" for times, "share" for split
 };
 
 /// One evaluation of the objective.
 struct OptimiseEvaluation {
   /// "kick" (kTwists: the kick model's somersaults per twist, no simulation), "min_flight"
   /// (kTwists: the minimum flight for n twists, s) or "design" (the objective of a dive
-  /// designed at the flight time)
+  /// designed at the flight time); with MoveTiming::kEach the search with the shared timing
+  /// comes first, its stages named "shared_kick", "shared_min_flight", "shared_design"
   std::string stage;
   int twists = 0;         ///< n it was evaluated at (0 for "kick")
   bool local = false;     ///< in a local run (else the global stage)
@@ -160,9 +182,12 @@ struct OptimiseResult {
 OptimiseResult Optimise(const BodyModel& body, const Technique& base,
                         const OptimiseOptions& options, const ParallelOptions& parallel = {});
 
-/// The effort of a technique with these move times (s): sum over its changing coordinates of
-/// c_p (to - from)^2 (1 / tau2 + 1 / tau4), the integral of the squared joint rate over both
-/// moves (c_p = pi^2 / 8 cosine, 10 / 7 quintic, 1 linear), rad^2/s.
+/// The effort of a technique whose actions last tau2 and tau4 (s): the integral of the squared
+/// joint rates over both actions, rad^2/s. A move of an angle d over a duration D contributes
+/// c_p d^2 / D (c_p = pi^2 / 8 cosine, 10 / 7 quintic, 1 linear); the moves of the start
+/// action (`changes` over move_time and `start`) are scaled to last tau2 together, those of
+/// the stop action (its own, or the start mirrored) to tau4. For `changes` alone this is
+/// sum c_p (to - from)^2 (1 / tau2 + 1 / tau4).
 double Effort(const Technique& technique, double tau2, double tau4);
 
 }  // namespace salto::design
