@@ -85,7 +85,9 @@ design::Target TargetOf(const OptimiseArgs& a, bool fixed_twists) {
           d.text, d.Describe()));
     t.somersaults = d.somersaults();
     t.twists = d.half_twists / 2;
-    t.plus_half_twist = fixed_twists && d.half_twists % 2 == 1;
+    // an odd number of half twists is kept with --maximise twists too: the optimiser refuses it
+    // with the designer's numbers (exit 2) rather than search whole twists unasked
+    t.plus_half_twist = d.half_twists % 2 == 1;
     t.direction = d.SomersaultSign() < 0 ? design::SomersaultDirection::kBackward
                                          : design::SomersaultDirection::kForward;
     if (fixed_twists && t.twists < 1 && !t.plus_half_twist)
@@ -212,6 +214,8 @@ int RunOptimise(const OptimiseArgs& a) {
       std::cerr << "salto: " << design::Describe(e) << "\n";
       return kFailure;
     }
+    if (o.target.plus_half_twist && !a.code.empty())
+      throw BadInput(a.code + ": " + design::Describe(e));
     throw BadInput(design::Describe(e));
   }
   const double seconds =

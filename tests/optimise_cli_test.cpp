@@ -168,7 +168,10 @@ TEST(OptimiseCli, BadRequestsExitTwoAndWriteNothing) {
        "right_arm_abduction=10",
        "COORD=LO:HI"},
       {"--somersaults 1.5 --maximise twists --free left_knee", "no such coordinate"},
-      {"--code 5135D --minimise tilt --free right_arm_abduction", "half twists"},
+      {"--code 5135D --minimise tilt --free right_arm_abduction", "5 half twists"},
+      // --maximise twists with an odd code: refused with the number, not searched as whole
+      {"--code 5135D --maximise twists --free right_arm_abduction",
+       "5135D: no such dive: the optimiser's techniques return with the start action mirrored"},
       {"--somersaults 1.5 --twists 2 --minimise momentum --free right_arm_abduction "
        "--min-move-time 0.9 --max-move-time 0.5",
        "move times"},

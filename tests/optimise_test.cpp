@@ -339,6 +339,35 @@ TEST(Optimise, TheMostTwistsAreDesignedAtTheFlightTimeWithASmallBudget) {
   EXPECT_EQ(a.value, b.value);
 }
 
+// Odd half twists (a code's 2.5 twists): the optimiser's techniques return with the start
+// mirrored, which the designer refuses for them; the optimiser says so with the designer's
+// numbers (how far from the axis the move back leaves L_B), for every objective, before any
+// search.
+TEST(Optimise, OddHalfTwistsAreRefusedWithTheDesignersNumbers) {
+  for (Objective objective : {Objective::kTwists, Objective::kTilt}) {
+    OptimiseOptions o;
+    o.objective = objective;
+    o.target = {1.5, 2, 1.85};
+    o.target.plus_half_twist = true;
+    o.free = {"right_shoulder_abduction"};
+    std::string why;
+    EXPECT_TRUE(o.IsValid(HumanBody(), HumanTechnique(), &why)) << why;
+    int evaluations = 0;
+    try {
+      Optimise(HumanBody(), HumanTechnique(), o,
+               {1, [&](std::size_t, std::size_t) { ++evaluations; }});
+      FAIL() << "expected a refusal";
+    } catch (const DesignError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(e.kind(), DesignError::Kind::kUnreachable) << m;
+      EXPECT_NE(m.find("start action mirrored"), std::string::npos) << m;
+      EXPECT_NE(m.find("5 half twists"), std::string::npos) << m;
+      EXPECT_NE(m.find("deg from the axis"), std::string::npos) << m;
+    }
+    EXPECT_EQ(evaluations, 0);
+  }
+}
+
 TEST(Optimise, NoLandingTechniqueSaysWhy) {
   OptimiseOptions o = OneArmMomentum();
   o.objective = Objective::kTwists;
@@ -377,9 +406,6 @@ TEST(Optimise, BadOptionsAreRejectedWithTheReason) {
   bad = o;
   bad.bounds = {{"right_shoulder_abduction", {1, 0}}};
   EXPECT_NE(reason(bad).find("LO <= HI"), std::string::npos);
-  bad = o;
-  bad.target.plus_half_twist = true;
-  EXPECT_NE(reason(bad).find("half twists"), std::string::npos);
   bad = o;
   bad.min_move_time = 0.6;
   EXPECT_NE(reason(bad).find("move times"), std::string::npos);

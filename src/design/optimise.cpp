@@ -519,10 +519,6 @@ bool OptimiseOptions::IsValid(const BodyModel& body, const Technique& base,
   if (objective != Objective::kTwists && (t.twists < 1 || t.twists > 50))
     return fail(fmt::format("the {} objective needs 1..50 twists; found {}",
                             ObjectiveName(objective), t.twists));
-  if (t.plus_half_twist)
-    return fail(
-        "an odd number of half twists is not designable: the move back cannot stop the twist on "
-        "the somersault axis (docs/design.md, \"Dive codes and direction\")");
   if (free.empty()) return fail("give at least one free coordinate");
   std::set<std::string> seen;
   for (const std::string& c : free) {
@@ -583,6 +579,37 @@ OptimiseResult Optimise(const BodyModel& body, const Technique& base,
   using Kind = DesignError::Kind;
   std::string why;
   if (!options.IsValid(body, base, &why)) throw DesignError(Kind::kBadRequest, why);
+  if (options.target.plus_half_twist) {
+    // the optimiser's techniques return with the start action mirrored: the designer's answer
+    // for the base technique says why (and by how much) that cannot end an odd number of half
+    // twists on the axis
+    const int half = options.target.half_twists();
+    const Layout L = MakeLayout(base, options, false);
+    std::vector<double> x0;
+    for (const OptimiseParameter& q : L.parameters) x0.push_back(q.value);
+    double split = 0;
+    std::string count = fmt::format("{} half twists ({} twists)", half, half / 2.0);
+    bool designed = false;
+    try {
+      DesignDive(body, L.TechniqueAt(x0, &split), options.target, options.design);
+      designed = true;
+    } catch (const DesignError& e) {
+      // the designer's refusal of the half twists, with its numbers; not another reason
+      if (e.kind() == Kind::kUnreachable &&
+          std::string(e.what()).find("half twists") != std::string::npos)
+        count = e.what();
+    }
+    throw DesignError(
+        Kind::kUnreachable,
+        designed ? fmt::format("{}: the optimiser searches whole twists only (the shortest "
+                               "flight for n twists counts whole twists; docs/optimise.md, "
+                               "\"Limits\")",
+                               count)
+                 : fmt::format("the optimiser's techniques return with the start action "
+                               "mirrored, and odd half twists are not designable with it "
+                               "(docs/optimise.md, \"Limits\"): {}",
+                               count));
+  }
   Progress progress(parallel.progress, 0);
   std::vector<OptimiseEvaluation> history;
   std::vector<TwistsStep> steps;

@@ -82,8 +82,9 @@ std::optional<MoveTiming> MoveTimingNamed(std::string_view name);
 struct OptimiseOptions {
   Objective objective = Objective::kTwists;  ///< what to optimise
   /// m, n (for the fixed-n objectives), the flight time and the direction; for kTwists the
-  /// twists are searched and target.twists is ignored. Odd half twists are not designable
-  /// (Target::plus_half_twist).
+  /// twists are searched and target.twists is ignored. Odd half twists
+  /// (Target::plus_half_twist) are valid options that Optimise refuses (kUnreachable): its
+  /// techniques return with the start mirrored.
   Target target;
   /// The coordinates the optimiser moves (at least one); the others keep the base technique.
   std::vector<std::string> free;
@@ -174,7 +175,9 @@ struct OptimiseResult {
 /// modify (a preset's, docs/design.md); its values, clamped to the ranges, are the first
 /// global point. parallel.progress counts evaluations (the total is an estimate, raised as the
 /// search goes on). The result is the same for every parallel.threads. Throws DesignError:
-/// kBadRequest for invalid options (OptimiseOptions::IsValid's reason), kNoTwist when no
+/// kBadRequest for invalid options (OptimiseOptions::IsValid's reason), kUnreachable for odd
+/// half twists (target.plus_half_twist, with any objective; the message gives the designer's
+/// refusal for the base technique with its numbers, before any search), kNoTwist when no
 /// technique in the ranges starts a twisting orbit, kFlightTooShort when none lands (the
 /// message gives the shortest flights found). With kTwists, an n whose landing techniques all
 /// fail to design at the flight time gives way to n - 1 (TwistsStep::designed); the first such
