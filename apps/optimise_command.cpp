@@ -233,10 +233,14 @@ int RunOptimise(const OptimiseArgs& a) {
     if (c.from != c.to || r.technique.start.empty())
       technique += fmt::format("{}{} {:.3f} -> {:.3f} deg", technique.empty() ? "" : ", ",
                                c.coordinate, c.from / kRadiansPerDegree, c.to / kRadiansPerDegree);
-  for (const design::ActionMove& m : r.technique.start)
-    technique +=
-        fmt::format("{}{} -> {:.3f} deg at {:.6f} s for {:.6f} s", technique.empty() ? "" : ", ",
-                    m.coordinate, m.to / kRadiansPerDegree, m.at, m.duration);
+  for (const design::ActionMove& m : r.technique.start) {
+    double from = 0;
+    for (const design::ShapeChange& c : r.technique.changes)
+      if (c.coordinate == m.coordinate) from = c.from;
+    technique += fmt::format("{}{} {:.3f} -> {:.3f} deg at {:.6f} s for {:.6f} s",
+                             technique.empty() ? "" : ", ", m.coordinate, from / kRadiansPerDegree,
+                             m.to / kRadiansPerDegree, m.at, m.duration);
+  }
   const design::Timings& t = d.timings;
   const std::string header = fmt::format(
       "# Optimised by `{}` (docs/optimise.md): {} {}, {} evaluations.\n"
