@@ -1,6 +1,6 @@
 # Optimised by `salto optimise --body human --somersaults 1.5 --flight-time 1.85 --maximise twists --free right_shoulder_abduction left_shoulder_abduction left_hip_abduction` (docs/optimise.md): maximise twists, 265 evaluations.
-# 1.5 somersaults with 4 twists in 1.85 s; moves of 0.200000 s: right_shoulder_abduction 74.680 -> -20.000 deg, left_shoulder_abduction 74.680 -> 180.000 deg, left_hip_abduction 0.000 -> -18.703 deg.
-# l = 68.744294418 kg m^2/s; tau1 = 0.000000000, tau2 = 0.200000000, tau3 = 1.400313483, tau4 = 0.203266126, tau5 = 0.046420391 s.
+# 1.5 somersaults with 4 twists in 1.85 s; moves of 0.200000 s: right_shoulder_abduction 74.676 -> -20.000 deg, left_shoulder_abduction 74.676 -> 180.000 deg, left_hip_abduction 0.000 -> -18.704 deg.
+# l = 68.744188911 kg m^2/s; tau1 = 0.000000000, tau2 = 0.200000000, tau3 = 1.400312732, tau4 = 0.203266409, tau5 = 0.046420859 s.
 # Checked with salto simulate: somersault error 3.82e-11 rad, twist error 1.83e-10 rad, off the somersault axis 1.83e-10 rad.
 name: "1.5 somersaults, 4 twists (optimised: twists)"
 body:
@@ -122,20 +122,20 @@ body:
         origin: [0, 0, -0.434]
 motion:
   right_shoulder_abduction:
-    start: 1.30340532980056
+    start: 1.3033376578930018
     moves:
       - {at: 0, duration: 0.2, to: -0.3490658503988659, profile: cosine}
-      - {at: 1.6003134831983363, duration: 0.20326612560383894, to: 1.30340532980056, profile: cosine}
+      - {at: 1.6003127323189306, duration: 0.20326640869178642, to: 1.3033376578930018, profile: cosine}
   left_shoulder_abduction:
-    start: 1.30340532980056
+    start: 1.3033376578930018
     moves:
       - {at: 0, duration: 0.2, to: 3.141592653589793, profile: cosine}
-      - {at: 1.6003134831983363, duration: 0.20326612560383894, to: 1.30340532980056, profile: cosine}
+      - {at: 1.6003127323189306, duration: 0.20326640869178642, to: 1.3033376578930018, profile: cosine}
   left_hip_abduction:
     start: 0
     moves:
-      - {at: 0, duration: 0.2, to: -0.3264367642154248, profile: cosine}
-      - {at: 1.6003134831983363, duration: 0.20326612560383894, to: 0, profile: cosine}
+      - {at: 0, duration: 0.2, to: -0.3264451452046445, profile: cosine}
+      - {at: 1.6003127323189306, duration: 0.20326640869178642, to: 0, profile: cosine}
 takeoff:
-  angular_momentum: [0, 68.74429441769341, 0]
+  angular_momentum: [0, 68.74418891146865, 0]
 duration: 1.85

@@ -124,8 +124,12 @@ TEST(OptimiseCli, RobustReportsTheEntryErrorItMinimised) {
   std::filesystem::remove_all(dir);
 }
 
-// The shipped optimised example lands, and the command in its header makes it again (the same
-// computation: the momentum and the stage ends to rounding).
+// The shipped optimised example lands, and the command in its header makes it again. The local
+// search stops once a step moves every parameter by less than OptimiseOptions::xtol (1e-4 of its
+// range), so another build's rounding may move the optimum by about that much: the momentum and
+// the stage ends agree to kOptimumAgreement (relative, and s).
+constexpr double kOptimumAgreement = 1e-3;
+
 TEST(OptimiseCli, TheShippedExampleIsWhatItsHeaderCommandMakes) {
   const auto dir = testing::FreshTempDir("salto_optimise_cli_example");
   const std::string file =
@@ -139,12 +143,12 @@ TEST(OptimiseCli, TheShippedExampleIsWhatItsHeaderCommandMakes) {
   const auto r = RunCommand(SaltoBinary() + command.substr(5) + " -q --out " + again);
   ASSERT_EQ(r.status, 0) << r.err;
   const Dive shipped = io::LoadDiveFile(file), made = io::LoadDiveFile(again);
-  EXPECT_NEAR(shipped.L0_B.y(), made.L0_B.y(), 1e-9 * made.L0_B.y());
+  EXPECT_NEAR(shipped.L0_B.y(), made.L0_B.y(), kOptimumAgreement * made.L0_B.y());
   EXPECT_NEAR(shipped.duration, 1.85, 1e-12);
   const std::vector<double> x = shipped.motion.Breakpoints(0, shipped.duration),
                             y = made.motion.Breakpoints(0, made.duration);
   ASSERT_EQ(x.size(), y.size());
-  for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-9);
+  for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], kOptimumAgreement);
   const nlohmann::json s = SimulateJson(file, dir);
   EXPECT_NEAR(s["final"]["somersaults"].get<double>(), 1.5, kLandingTurns);
   EXPECT_NEAR(std::abs(s["final"]["twists"].get<double>()), 4, kLandingTurns);
