@@ -224,6 +224,12 @@ std::optional<MovePiece> Motion::MoveDuring(int i, double t0, double t1) const {
   return std::nullopt;
 }
 
+std::optional<CubicPiece> Motion::SampledPieceDuring(int i, double t0, double t1) const {
+  const Track& track = per_coordinate_[i];
+  if (!track.spline) return std::nullopt;
+  return track.spline->PieceAt(0.5 * (t0 + t1));
+}
+
 bool Motion::MovesDuring(int i, double t0, double t1) const {
   const Track& track = per_coordinate_[i];
   // by more than the stop tolerance, as Evaluate sees it

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <functional>
 // GCC 12 reports odeint's stepper copy as maybe-uninitialized (as in src/simulate.cpp)
 #if defined(__GNUC__) && !defined(__clang__)
@@ -192,7 +193,12 @@ FastPaths ExpectFastOmegaEqualsTheFullComputation(const Dive& dive) {
   FastPaths used;
   detail::DynamicsEngine rhs(dive.body, dive.motion, 1.0);
   Workspace ws(dive.body);
-  std::vector<double> b = dive.motion.Breakpoints(0, dive.duration);
+  // the intervals as the simulation sets them: between breakpoints and knots, in order
+  std::vector<double> b = dive.motion.Breakpoints(0, dive.duration),
+                      knots = dive.motion.Knots(0, dive.duration);
+  b.insert(b.end(), knots.begin(), knots.end());
+  std::sort(b.begin(), b.end());
+  b.erase(std::unique(b.begin(), b.end()), b.end());  // the tables' ends are both
   b.insert(b.begin(), 0.0);
   b.push_back(dive.duration);
   const Eigen::Vector3d L(3, -20, 7);
@@ -242,6 +248,14 @@ TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnHumanDives) {
         io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/" + name + ".yaml"));
     EXPECT_GT(counts.composite, 0);  // limbs on moves of their own timing or span
   }
+}
+
+// Measured angles (a table of samples, splined) follow one cubic between knots: the spans
+// between knots of a stage keep its bodies and sums and change only the cubics.
+TEST(MassProperties, FastRightHandSideEqualsTheFullComputationOnMeasuredAngles) {
+  const Dive dive = io::LoadDiveFile(std::string(SALTO_SOURCE_DIR) + "/examples/measured_arm.yaml");
+  ASSERT_GT(dive.motion.Knots(0, dive.duration).size(), 10u);
+  EXPECT_GT(ExpectFastOmegaEqualsTheFullComputation(dive).composite, 10);
 }
 
 // Limbs swung by moves of the same timing and profile whose spans agree up to sign (the

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -219,6 +220,46 @@ TEST(Motion, MeasuredAnglesReproduceACubicExactly) {
   m.Evaluate(t1, q, v, Motion::Side::kLeft);
   EXPECT_NEAR(v[1], df(t1), 1e-11);
   EXPECT_EQ(m.Breakpoints(0, 2), (std::vector<double>{t0, t1}));
+}
+
+// Between two knots a measured coordinate follows one cubic: the piece of each span between
+// knots and breakpoints is the table's spline there, to rounding (the piece is the Hermite cubic
+// in powers of the time from its knot: kPieceTolerance, a few ulps of angles and rates of order
+// one), and a constant outside the table; a coordinate with moves has no piece.
+constexpr double kPieceTolerance = 1e-14;
+TEST(Motion, TheSampledPieceOfASpanIsTheSplineThere) {
+  const BodyModel body = TwoSegments();
+  CoordinateMotionSpec s;
+  s.coordinate = "b";
+  s.sampled = true;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> gap(0.02, 0.1), angle(-1, 1);
+  for (double t = 0.1; t < 1.2; t += gap(rng)) {
+    s.samples.t.push_back(t);
+    s.samples.angle.push_back(angle(rng));
+  }
+  const Motion m = Motion::Build(body, {Moves("a", 0.0, {{0.3, 0.4, 1.0, Profile::kCosine}}), s});
+  EXPECT_FALSE(m.SampledPieceDuring(0, 0.3, 0.4));
+  std::vector<double> b = m.Knots(0, 1.5), stops = m.Breakpoints(0, 1.5);
+  b.insert(b.end(), stops.begin(), stops.end());
+  b.push_back(0.0);
+  b.push_back(1.5);
+  std::sort(b.begin(), b.end());
+  b.erase(std::unique(b.begin(), b.end()), b.end());  // the tables' ends are both
+  ASSERT_GT(b.size(), 12u);
+  for (size_t k = 0; k + 1 < b.size(); ++k) {
+    const std::optional<CubicPiece> piece = m.SampledPieceDuring(1, b[k], b[k + 1]);
+    ASSERT_TRUE(piece);
+    for (double f : {0.0, 0.3, 0.8, 1.0}) {
+      const double t = b[k] + f * (b[k + 1] - b[k]);
+      double q[2], v[2], pq, pv;
+      m.Evaluate(t, q, v, f == 1.0 ? Motion::Side::kLeft : Motion::Side::kRight);
+      piece->Evaluate(t, &pq, &pv);
+      EXPECT_NEAR(pq, q[1], kPieceTolerance) << t;
+      // the rate outside the table is zero; the piece there is the constant end value
+      EXPECT_NEAR(pv, v[1], kPieceTolerance * 100) << t;
+    }
+  }
 }
 
 // A spline through samples of a smooth function converges at fourth order in the spacing.

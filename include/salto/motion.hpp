@@ -80,6 +80,19 @@ struct MovePiece {
   }
 };
 
+/// A measured coordinate between two knots of its table: the cubic of the spline there,
+/// q(t) = c0 + c1 tau + c2 tau^2 + c3 tau^3 with tau = t - t0 (rad, t in s).
+struct CubicPiece {
+  double t0 = 0;                          ///< s, the knot the powers are taken about
+  double c0 = 0, c1 = 0, c2 = 0, c3 = 0;  ///< rad, rad/s, rad/s^2, rad/s^3
+  /// Angle (rad) and rate (rad/s) at time t (s), by Horner's rule.
+  void Evaluate(double t, double* q, double* qdot) const {
+    const double tau = t - t0;
+    *q = ((c3 * tau + c2) * tau + c1) * tau + c0;
+    *qdot = (3 * c3 * tau + 2 * c2) * tau + c1;
+  }
+};
+
 /// Measured angles of one coordinate (motion capture, digitised video): strictly increasing
 /// times (s) and angles (rad), at least 2 points. Interpolated by a not-a-knot cubic spline (a
 /// natural one for fewer than 4 points), C2 inside the table; outside it the angle holds its end
@@ -173,6 +186,11 @@ class Motion {
   /// Evaluate of the motion on the interval, with the one-sided rates inside it. nullopt when the
   /// coordinate follows measured angles or does not move then.
   std::optional<MovePiece> MoveDuring(int i, double t0, double t1) const;
+
+  /// The cubic that measured coordinate i follows on [t0, t1], an interval between consecutive
+  /// knots and breakpoints (Knots, Breakpoints): the spline's piece that holds the interval's
+  /// midpoint (constant outside the table); nullopt for a coordinate without a table.
+  std::optional<CubicPiece> SampledPieceDuring(int i, double t0, double t1) const;
 
   /// True when coordinate i is changing somewhere in the open interval (t0, t1), for longer
   /// than kStopTolerance at either end (as Evaluate sees it).

@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cassert>
 
 namespace salto {
@@ -55,12 +56,35 @@ std::vector<double> SplineSlopes(const std::vector<double>& t, const std::vector
 }  // namespace
 
 CubicSpline::CubicSpline(std::vector<double> t, std::vector<double> y)
-    : t_front_(t.front()), t_back_(t.back()), y_front_(y.front()), y_back_(y.back()), hermite_([&] {
-        assert(t.size() == y.size() && t.size() >= 2);
-        std::vector<double> m = SplineSlopes(t, y);
-        return boost::math::interpolators::cubic_hermite<std::vector<double>>(
-            std::move(t), std::move(y), std::move(m));
-      }()) {}
+    : t_front_(t.front()),
+      t_back_(t.back()),
+      y_front_(y.front()),
+      y_back_(y.back()),
+      t_(t),
+      y_(y),
+      m_(SplineSlopes(t, y)),
+      hermite_(std::move(t), std::move(y), std::vector<double>(m_)) {
+  assert(t_.size() == y_.size() && t_.size() >= 2);
+}
+
+CubicPiece CubicSpline::PieceAt(double t) const {
+  CubicPiece p;
+  if (t < t_front_ || t > t_back_) {
+    p.t0 = t;
+    p.c0 = t < t_front_ ? y_front_ : y_back_;
+    return p;
+  }
+  // the interval [t_k, t_k+1] holding t, and its Hermite cubic in powers of tau = t - t_k
+  const size_t k =
+      std::min<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin(), t_.size() - 1) - 1;
+  const double h = t_[k + 1] - t_[k], d = (y_[k + 1] - y_[k]) / h;
+  p.t0 = t_[k];
+  p.c0 = y_[k];
+  p.c1 = m_[k];
+  p.c2 = (3 * d - 2 * m_[k] - m_[k + 1]) / h;
+  p.c3 = (m_[k] + m_[k + 1] - 2 * d) / (h * h);
+  return p;
+}
 
 void CubicSpline::Evaluate(double t, bool inside, double* y, double* dydt) const {
   if (t == t_front_ || t == t_back_) {

@@ -6,6 +6,8 @@
 #include <boost/math/interpolators/cubic_hermite.hpp>
 #include <vector>
 
+#include "salto/motion.hpp"
+
 namespace salto {
 
 class CubicSpline {
@@ -17,9 +19,13 @@ class CubicSpline {
   /// Value and derivative at t; outside [t_front, t_back] the end value with zero derivative.
   /// At the ends the derivative is the one-sided limit from the inside when `inside` is true.
   void Evaluate(double t, bool inside, double* y, double* dydt) const;
+  /// The cubic between the two knots around t (the last interval at t_back; outside
+  /// [t_front, t_back] the end value, constant).
+  CubicPiece PieceAt(double t) const;
 
  private:
   double t_front_, t_back_, y_front_, y_back_;
+  std::vector<double> t_, y_, m_;  // the knots, values and slopes, for PieceAt
   boost::math::interpolators::cubic_hermite<std::vector<double>> hermite_;
 };
 

@@ -1,6 +1,7 @@
 #include "detail/dynamics_engine.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -47,6 +48,7 @@ void DynamicsEngine::PoseAt(double t) {
 }
 
 void DynamicsEngine::SetInterval(double t0, double t1) {
+  const double t1_before = t1_;
   t1_ = t1;
   cache_.Clear();
   banks_[0].n = banks_[1].n = 0;  // no stage of another interval is reused
@@ -55,7 +57,10 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   const int n = model_.num_segments();
   std::vector<char>& moving = scratch_.moving;
   moving.resize(model_.num_coordinates());
+  moving_coordinates_.swap(scratch_.measured_before);
+  moves_.swap(scratch_.moves_before);
   moving_coordinates_.clear();
+  pieces_.clear();
   moves_.clear();
   for (int c = 0; c < model_.num_coordinates(); ++c) {
     moving[c] = motion_.MovesDuring(c, t0, t1);
@@ -63,9 +68,26 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
     // a move spans the interval: its formula directly; measured angles through the motion
     if (const std::optional<MovePiece> piece = motion_.MoveDuring(c, t0, t1))
       moves_.emplace_back(c, *piece);
-    else
+    else {
       moving_coordinates_.push_back(c);
+      pieces_.push_back(*motion_.SampledPieceDuring(c, t0, t1));
+    }
   }
+  // A span between knots of measured tables within one stage (the driver steps onto every
+  // knot): the same coordinates move, those with moves by the same moves, so the bodies and
+  // sums of the interval before stand and only the measured angles' cubics change.
+  auto same = [](const std::pair<int, MovePiece>& a, const std::pair<int, MovePiece>& b) {
+    return a.first == b.first && a.second.SameTiming(b.second) && a.second.from == b.second.from &&
+           a.second.to == b.second.to;
+  };
+  if (planned_ && t0 == t1_before && !moving_coordinates_.empty() &&
+      moving_coordinates_ == scratch_.measured_before &&
+      std::equal(moves_.begin(), moves_.end(), scratch_.moves_before.begin(),
+                 scratch_.moves_before.end(), same)) {
+    posed_bodies_.SetPieces(pieces_);
+    return;
+  }
+  planned_ = false;
   std::vector<char>& driven = scratch_.driven;
   std::vector<char>& moves = scratch_.moves;
   driven.assign(n, false);
@@ -164,7 +186,8 @@ void DynamicsEngine::SetInterval(double t0, double t1) {
   for (int i = 0; i < n; ++i)
     if (posed[i]) posed_.push_back(i);
   if (!one_angle) {
-    posed_bodies_.Plan(model_, ws_, posed_, composites_, moves_, moving_coordinates_);
+    posed_bodies_.Plan(model_, ws_, posed_, composites_, moves_, moving_coordinates_, pieces_);
+    planned_ = true;
     return;
   }
   // each swung body's move

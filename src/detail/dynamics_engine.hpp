@@ -92,7 +92,7 @@ class DynamicsEngine {
     if (common_)
       common_->Evaluate(t, n, l_ref_, out);
     else
-      posed_bodies_.Evaluate(motion_, t1_, static_sums_, l_ref_, t, n, out);
+      posed_bodies_.Evaluate(static_sums_, l_ref_, t, n, out);
   }
 
   const BodyModel& model_;
@@ -125,6 +125,8 @@ class DynamicsEngine {
   struct IntervalScratch {
     std::vector<char> moving, changed, driven, moves, posed, carries_posed;
     std::vector<int> carrier, swinging;
+    std::vector<int> measured_before;  // the interval before's, for spans between knots
+    std::vector<std::pair<int, MovePiece>> moves_before;
     std::vector<std::array<double, 3>> from_sign;
   };
   IntervalScratch scratch_;
@@ -132,11 +134,13 @@ class DynamicsEngine {
   std::vector<Composite> composites_;
   SwungBodies swung_;
   std::vector<int> moving_coordinates_;  // measured coordinates that change in the interval
+  std::vector<CubicPiece> pieces_;       // and the cubic each follows there
   std::vector<std::pair<int, MovePiece>> moves_;  // the others, each with the move spanning it
   // each swung body's move, when the common angle applies; else empty
   std::vector<const MovePiece*> swung_moves_;
   std::optional<CommonAngle> common_;
-  PosedBodies posed_bodies_;  // the general path, planned when neither of those applies
+  PosedBodies posed_bodies_;  // the general path, planned when the common angle does not apply
+  bool planned_ = false;      // the interval before took the general path
   static constexpr int kInertiaCacheBits = 7;
   TimeCache<InertiaTerms, kInertiaCacheBits> cache_;
   long evaluations_ = 0;

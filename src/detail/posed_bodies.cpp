@@ -57,8 +57,6 @@ void PosedBodies::Reserve(const BodyModel& model) {
   carried_.reserve(segments);
   slot_of_.reserve(coordinates);
   pose_of_.reserve(segments);
-  q_all_.reserve(coordinates);
-  qdot_all_.reserve(coordinates);
   angles_.reserve(4 * coordinates);
   poses_.reserve(segments);
 }
@@ -66,18 +64,17 @@ void PosedBodies::Reserve(const BodyModel& model) {
 void PosedBodies::Plan(const BodyModel& model, const Workspace& ws, std::span<const int> posed,
                        std::span<const Composite> composites,
                        std::span<const std::pair<int, MovePiece>> moves,
-                       std::span<const int> measured) {
+                       std::span<const int> measured, std::span<const CubicPiece> pieces) {
+  assert(measured.size() == pieces.size());
   moves_.assign(moves.begin(), moves.end());
-  measured_.assign(measured.begin(), measured.end());
+  measured_.assign(pieces.begin(), pieces.end());
   // lane slots of the moving coordinates: the moves', then the measured ones
   std::vector<int>& slot_of = slot_of_;
   slot_of.assign(model.num_coordinates(), -1);
   for (size_t k = 0; k < moves_.size(); ++k) slot_of[moves_[k].first] = static_cast<int>(k);
   for (size_t k = 0; k < measured_.size(); ++k)
-    slot_of[measured_[k]] = static_cast<int>(moves_.size() + k);
+    slot_of[measured[k]] = static_cast<int>(moves_.size() + k);
   angles_.resize(4 * (moves_.size() + measured_.size()));
-  q_all_.assign(ws.q.data(), ws.q.data() + ws.q.size());
-  qdot_all_.assign(ws.qdot.data(), ws.qdot.data() + ws.qdot.size());
 
   std::vector<int>& pose_of = pose_of_;
   pose_of.assign(model.num_segments(), -1);
@@ -139,19 +136,19 @@ void PosedBodies::Plan(const BodyModel& model, const Workspace& ws, std::span<co
   }
 }
 
-void PosedBodies::Evaluate(const Motion& motion, double t1, const MassSums& fixed, double l_ref,
-                           const double* t, int n, InertiaTerms* const* out) {
+void PosedBodies::Evaluate(const MassSums& fixed, double l_ref, const double* t, int n,
+                           InertiaTerms* const* out) {
   assert(n >= 1 && n <= kInertiaBatch);
   // whole vectors of times, the last repeated: no loop has a remainder
-  if (n <= 4) return EvaluateLanes<4>(motion, t1, fixed, l_ref, t, n, out);
-  if (n <= 8) return EvaluateLanes<8>(motion, t1, fixed, l_ref, t, n, out);
-  if (n <= 12) return EvaluateLanes<12>(motion, t1, fixed, l_ref, t, n, out);
-  EvaluateLanes<16>(motion, t1, fixed, l_ref, t, n, out);
+  if (n <= 4) return EvaluateLanes<4>(fixed, l_ref, t, n, out);
+  if (n <= 8) return EvaluateLanes<8>(fixed, l_ref, t, n, out);
+  if (n <= 12) return EvaluateLanes<12>(fixed, l_ref, t, n, out);
+  EvaluateLanes<16>(fixed, l_ref, t, n, out);
 }
 
 template <int N>
-void PosedBodies::EvaluateLanes(const Motion& motion, double t1, const MassSums& fixed,
-                                double l_ref, const double* t, int n, InertiaTerms* const* out) {
+void PosedBodies::EvaluateLanes(const MassSums& fixed, double l_ref, const double* t, int n,
+                                InertiaTerms* const* out) {
   static_assert(N <= kInertiaBatch);
   double tt[N];
   for (int i = 0; i < N; ++i) tt[i] = t[std::min(i, n - 1)];
@@ -169,17 +166,12 @@ void PosedBodies::EvaluateLanes(const Motion& motion, double t1, const MassSums&
     double* qdot = angles_[4 * k + 1].v;
     for (int i = 0; i < N; ++i) piece.AtProgress(f[i], df[i], &q[i], &qdot[i]);
   }
-  if (!measured_.empty()) {
-    for (int i = 0; i < N; ++i) {
-      if (i < n)
-        motion.Evaluate(tt[i], measured_, q_all_.data(), qdot_all_.data(),
-                        tt[i] >= t1 ? Motion::Side::kLeft : Motion::Side::kRight);
-      for (size_t k = 0; k < measured_.size(); ++k) {
-        const size_t slot = moves_.size() + k;
-        angles_[4 * slot].v[i] = q_all_[measured_[k]];
-        angles_[4 * slot + 1].v[i] = qdot_all_[measured_[k]];
-      }
-    }
+  for (size_t k = 0; k < measured_.size(); ++k) {
+    const CubicPiece& piece = measured_[k];
+    const size_t slot = moves_.size() + k;
+    double* q = angles_[4 * slot].v;
+    double* qdot = angles_[4 * slot + 1].v;
+    for (int i = 0; i < N; ++i) piece.Evaluate(tt[i], &q[i], &qdot[i]);
   }
   for (size_t slot = 0; 4 * slot < angles_.size(); ++slot) {
     // through local arrays, which cannot overlap, so that the loop vectorises

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cassert>
 #include <span>
 #include <utility>
 #include <vector>
@@ -38,17 +39,23 @@ class PosedBodies {
   /// parents' poses and the fixed coordinates' angles; `posed` lists the segments whose pose
   /// each evaluation needs, parents first; `composites` the rigid bodies that driven ones carry;
   /// `moves` the coordinates that move by a move (each with it) and `measured` those that follow
-  /// measured angles.
+  /// measured angles, pieces[k] the cubic of measured[k] on the interval.
   void Plan(const BodyModel& model, const Workspace& ws, std::span<const int> posed,
             std::span<const Composite> composites, std::span<const std::pair<int, MovePiece>> moves,
-            std::span<const int> measured);
+            std::span<const int> measured, std::span<const CubicPiece> pieces);
+
+  /// Replaces the measured angles' cubics (as `pieces` of Plan, the same coordinates): the
+  /// next interval between knots of the same stage.
+  void SetPieces(std::span<const CubicPiece> pieces) {
+    assert(pieces.size() == measured_.size());
+    measured_.assign(pieces.begin(), pieces.end());
+  }
 
   /// The inertia terms at the n (1 <= n <= kInertiaBatch) times t[i] (s) of the planned
-  /// interval into *out[i]: `fixed` sums the segments fixed in B, `motion` gives the measured
-  /// angles (from the left at t1, the interval's end, s), l_ref is the state's scale
+  /// interval into *out[i]: `fixed` sums the segments fixed in B, l_ref is the state's scale
   /// (kg m^2/s). The values at a time do not depend on the other times asked for.
-  void Evaluate(const Motion& motion, double t1, const MassSums& fixed, double l_ref,
-                const double* t, int n, InertiaTerms* const* out);
+  void Evaluate(const MassSums& fixed, double l_ref, const double* t, int n,
+                InertiaTerms* const* out);
 
  private:
   // Rotation about a moving axis a by the coordinate of lane slot `slot`, then the fixed
@@ -78,19 +85,18 @@ class PosedBodies {
   };
 
   template <int N>
-  void EvaluateLanes(const Motion& motion, double t1, const MassSums& fixed, double l_ref,
-                     const double* t, int n, InertiaTerms* const* out);
+  void EvaluateLanes(const MassSums& fixed, double l_ref, const double* t, int n,
+                     InertiaTerms* const* out);
 
   // the plan
   std::vector<std::pair<int, MovePiece>> moves_;  // slot k is moves_[k]'s coordinate
-  std::vector<int> measured_;                     // then these, in order
+  std::vector<CubicPiece> measured_;              // then these, in order
   std::vector<Joint> joints_;                     // one per posed segment, parents first
   std::vector<Factor> factors_;
   std::vector<Carried> carried_;
   double moving_mass_ = 0;  // kg, of the composites
   // scratch
-  std::vector<int> slot_of_, pose_of_;    // per coordinate and per segment, for Plan
-  std::vector<double> q_all_, qdot_all_;  // a whole shape, for Motion::Evaluate
+  std::vector<int> slot_of_, pose_of_;  // per coordinate and per segment, for Plan
   struct alignas(64) Lanes {
     double v[kInertiaBatch];
   };
