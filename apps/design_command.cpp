@@ -526,8 +526,8 @@ struct ScanArgs {
   bool no_progress = false;
 };
 
-// --code for the scan: the code's somersaults, with rows up to its twists at least. The scan draws
-// forward dives with whole twists; other codes are refused with what salto design says of them.
+// --code for the scan: the code's somersaults, direction and somersault shape, with rows up to
+// its twists at least (every half twist for a code with an odd number of them).
 std::optional<CodeTarget> ScanCode(const ScanArgs& a, design::ScanOptions* o) {
   if (a.code.empty()) {
     if (!a.direction.empty())
@@ -536,40 +536,32 @@ std::optional<CodeTarget> ScanCode(const ScanArgs& a, design::ScanOptions* o) {
   }
   if (a.somersaults_given) throw BadInput("--code gives the somersaults: leave out --somersaults");
   CodeTarget c = TargetOfCode({a.code, a.direction, false, o->flight_max});
-  const design::DiveCode& d = c.code;
-  if (c.position != design::BodyPosition::kStraight)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws the straight technique; design the {} dive with salto design "
-        "--body human --code {} --flight-time T",
-        d.text, d.Describe(), c.position == design::BodyPosition::kPike ? "piked" : "tucked",
-        d.text));
-  if (c.target.plus_half_twist)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws whole twists, and a dive with an odd number of half twists is "
-        "not designable yet (salto design --code {} says by how much its return misses the axis)",
-        d.text, d.Describe(), d.text));
-  if (c.target.direction == design::SomersaultDirection::kBackward)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws forward somersaults; design the backward dive with salto design "
-        "--code {} --flight-time T",
-        d.text, d.Describe(), d.text));
-  if (c.twisting_somersault > 0)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan places the twist at take-off; design the dive with its twist in the {} "
-        "somersault with salto design --code {} --flight-time T",
-        d.text, d.Describe(), Ordinal(c.twisting_somersault), d.text));
   o->somersaults = c.target.somersaults;
-  if (o->max_twists < c.target.twists)
-    throw BadInput(fmt::format("--max-twists {}: {} has {} twists; give at least that",
-                               o->max_twists, d.text, c.target.twists));
+  o->direction = c.target.direction;
+  o->half_twists = c.target.plus_half_twist;
+  const double twists = c.target.half_twists() / 2.0;
+  if (o->max_twists < twists)
+    throw BadInput(fmt::format("--max-twists {}: {} has {:g} twists; give at least {}",
+                               o->max_twists, c.code.text, twists,
+                               static_cast<int>(std::ceil(twists))));
   return c;
 }
 
+std::string HalfTurns(int h) { return fmt::format("{:g}", h / 2.0); }
+
 int RunScan(const ScanArgs& a) {
-  const Resolved r = Resolve(a.body);
   design::ScanOptions o = a.scan;
   o.design = OptionsOf(a.body);
   const std::optional<CodeTarget> coded = ScanCode(a, &o);
+  const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
+  const Resolved r = Resolve(a.body, position);
+  if (position != design::BodyPosition::kStraight) {
+    try {
+      CheckPosition(*coded, *r.body, r.technique);
+    } catch (const design::DesignError& e) {
+      return Report(e);
+    }
+  }
   std::string why;
   if (!o.IsValid(&why)) throw BadInput(why);
   std::optional<design::ScanResult> scanned;
@@ -585,32 +577,34 @@ int RunScan(const ScanArgs& a) {
     WriteWhole(a.csv, csv);
   else
     std::cout << csv;
+  const bool backward = o.direction == design::SomersaultDirection::kBackward;
   std::string report = fmt::format(
-      "# {} somersaults, {}; flights of {} to {} s\n"
+      "# {} somersaults{}, {}; flights of {} to {} s\n"
       "# twists  min somersaults  l_max kg m^2/s  min flight s  l for the range kg m^2/s\n"
       "#         (kick limit)     (end of curve)\n",
-      o.somersaults, r.description, o.flight_min, o.flight_max);
+      o.somersaults, backward ? " backward" : "", r.description, o.flight_min, o.flight_max);
   for (const design::TwistLimit& lim : s.limits) {
     std::string range = lim.fits_range ? fmt::format("{:.3f} .. {:.3f}", lim.l_low, lim.l_high)
                                        : "none: " + lim.reason;
     using Limit = design::MinimumFlight::Limit;
-    if (lim.twists > 0 && lim.reachable && lim.limit != Limit::kPureTwisting)
+    if (lim.half_twists > 0 && lim.reachable && lim.limit != Limit::kPureTwisting)
       range += lim.limit == Limit::kTwistsStopFitting
                    ? " (the curve ends where the twists stop fitting, tau3 = 0)"
                    : " (the curve ends where the timing solve stops converging)";
     report += fmt::format(
-        "# {:6d}  {:15.3f}  {:>14}  {:>12}  {}\n", lim.twists, lim.min_somersaults,
+        "# {:>6}  {:15.3f}  {:>14}  {:>12}  {}\n", HalfTurns(lim.half_twists), lim.min_somersaults,
         std::isfinite(lim.l_max) ? fmt::format("{:.3f}", lim.l_max) : "-",
         std::isfinite(lim.min_flight_time) ? fmt::format("{:.3f}", lim.min_flight_time) : "-",
         range);
   }
-  report += s.max_feasible_twists >= 0
-                ? fmt::format("# largest feasible number of twists: {}\n", s.max_feasible_twists)
+  report += s.max_feasible_half_twists >= 0
+                ? fmt::format("# largest feasible number of twists: {}\n",
+                              HalfTurns(s.max_feasible_half_twists))
                 : "# largest feasible number of twists: none\n";
   if (coded) {
-    const int n = coded->target.twists;
+    const int h = coded->target.half_twists();
     const auto lim = std::find_if(s.limits.begin(), s.limits.end(),
-                                  [n](const design::TwistLimit& t) { return t.twists == n; });
+                                  [h](const design::TwistLimit& t) { return t.half_twists == h; });
     std::string verdict = "not reached on this l grid";
     if (lim != s.limits.end() && lim->reachable && std::isfinite(lim->min_flight_time))
       verdict = fmt::format("needs at least {:.3f} s of flight (at l = {:.3f} kg m^2/s)",
@@ -620,6 +614,12 @@ int RunScan(const ScanArgs& a) {
                              o.flight_min, o.flight_max, lim->l_low, lim->l_high);
     else if (lim != s.limits.end())
       verdict += fmt::format("; none in {} to {} s: {}", o.flight_min, o.flight_max, lim->reason);
+    // the curve depends on tau1 + tau5 only, not on where the twist lies
+    if (coded->twisting_somersault > 0 && h > 0)
+      verdict += fmt::format(
+          "; the twist in the {} somersault does not change the curve (only tau1 + tau5 "
+          "counts); salto design checks that the twisting phase fits in it",
+          Ordinal(coded->twisting_somersault));
     report += fmt::format("# {}: {}: {}\n", coded->code.text, coded->code.Describe(), verdict);
   }
   std::cout << report;
@@ -664,10 +664,14 @@ void RegisterScan(CLI::App& app, std::vector<Command>* commands) {
                       fmt::format("m, somersaults (default {:g})", args->scan.somersaults));
   cmd->add_option("--max-twists", args->scan.max_twists,
                   fmt::format("N: rows for n = 0..N (default {})", args->scan.max_twists));
+  cmd->add_flag("--half-twists", args->scan.half_twists,
+                "rows every half twist (0, 0.5, ..., N); odd ones need a technique with its own "
+                "--stop");
   cmd->add_option("--code", args->code,
                   "a World Aquatics dive number or FIG code instead of --somersaults: its "
-                  "somersaults, and a line saying what flight its twists need "
-                  "(docs/dive-codes.md)");
+                  "somersaults, direction and position (piked and tucked on --body human), rows "
+                  "every half twist for an odd number of them, and a line saying what flight "
+                  "its twists need (docs/dive-codes.md)");
   cmd->add_option("--direction", args->direction, "forward or back: the direction of a FIG --code")
       ->check(CLI::IsMember({"forward", "back"}));
   cmd->add_option("--l-min", args->scan.l_min,

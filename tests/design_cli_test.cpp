@@ -479,18 +479,57 @@ TEST(DesignCli, ScanByCodeSaysWhatFlightTheTwistsNeed) {
   EXPECT_NE(fig.out.find("# 44/: "), std::string::npos) << fig.out;
 }
 
+// Every code the designer takes scans: piked and tucked on the human (its somersault shape),
+// backward, half twists (rows every half twist; odd ones refused with the designer's number
+// under the mirrored stop), and FIG codes that twist in a later somersault.
+TEST(DesignCli, ScanDrawsEveryCodeTheDesignerTakes) {
+  const std::string grid = " --l-min 100 --l-max 100 --max-twists 2 --body human";
+  // back 2.5 somersaults with 1.5 twists, piked: rows 0, 0.5, ..., 2; the 0-twist row is the
+  // pike's pure somersault, shorter than the layout's at the same l
+  const auto piked = RunCommand(Salto("scan --code 5253B" + grid));
+  ASSERT_EQ(piked.status, 0) << piked.err;
+  EXPECT_NE(piked.out.find("# 2.5 somersaults backward, human, piked;"), std::string::npos)
+      << piked.out;
+  EXPECT_NE(piked.out.find("\n1.5,100,nan,nan,nan,nan,0\n"), std::string::npos) << piked.out;
+  EXPECT_NE(piked.out.find("\n2,100,"), std::string::npos) << piked.out;
+  EXPECT_NE(piked.out.find("# 5253B: back 2½ somersaults with 1½ twists, pike: "),
+            std::string::npos)
+      << piked.out;
+  EXPECT_NE(piked.out.find("3 half twists (1.5 twists) cannot end on the somersault axis"),
+            std::string::npos);
+  const auto layout = RunCommand(Salto("scan --somersaults 2.5" + grid));
+  ASSERT_EQ(layout.status, 0) << layout.err;
+  double T_pike = 0, T_layout = 0;
+  ASSERT_EQ(std::sscanf(piked.out.c_str() + piked.out.find("\n0,100,"), "\n0,100,%lf", &T_pike), 1);
+  ASSERT_EQ(std::sscanf(layout.out.c_str() + layout.out.find("\n0,100,"), "\n0,100,%lf", &T_layout),
+            1);
+  EXPECT_LT(T_pike, 0.8 * T_layout);
+  // backward whole twists: a flight range found
+  const auto back = RunCommand(Salto("scan --code 5232D" + grid));
+  ASSERT_EQ(back.status, 0) << back.err;
+  EXPECT_NE(back.out.find("# 1.5 somersaults backward,"), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("# 5232D: back 1½ somersaults with 1 twist, free: needs at least "),
+            std::string::npos)
+      << back.out;
+  // a FIG double with its twist in the second somersault
+  const auto fig = RunCommand(Salto(
+      "scan --code 802/ --direction forward --l-min 100 --l-max 100 --max-twists 1 --body human"));
+  ASSERT_EQ(fig.status, 0) << fig.err;
+  EXPECT_NE(fig.out.find("the twist in the 2nd somersault does not change the curve"),
+            std::string::npos)
+      << fig.out;
+}
+
 TEST(DesignCli, ScanRefusesCodesItCannotDraw) {
   struct Case {
     std::string args, message;
   };
   for (const Case& c : std::vector<Case>{
            {"--code 5X36D", "the second character must be the direction"},
-           {"--code 5253B", "the scan draws the straight technique; design the piked dive"},
-           {"--code 41/", "the scan draws whole twists"},
-           {"--code 5232D", "the scan draws forward somersaults"},
-           {"--code 802/ --direction forward", "the scan places the twist at take-off"},
+           {"--code 5253B", "the piked somersault needs a somersault shape"},
            {"--code 5132D --somersaults 1.5", "leave out --somersaults"},
            {"--code 5136D --max-twists 2", "5136D has 3 twists"},
+           {"--code 5337D --max-twists 3", "5337D has 3.5 twists; give at least 4"},
            {"--direction back", "--direction goes with a FIG --code"},
        }) {
     const auto r = RunCommand(Salto("scan " + c.args + " --l-min 80 --l-max 80"));

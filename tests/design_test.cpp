@@ -470,6 +470,51 @@ TEST(Design, OddHalfTwistsCannotStopOnTheAxis) {
   }
 }
 
+// A scan of backward somersaults every half twist, in a piked shape: each whole-twist row is a
+// backward design for its flight (the same solve), the odd half twists with the mirrored stop
+// are infeasible rows whose limit is the designer's refusal, and the piked curve of 0 twists is
+// the pure somersault with the pike's I_yy (not the layout's).
+TEST(Design, TheScanDrawsBackwardPikedHalfTwistRows) {
+  const Technique piked = HumanTechniqueIn(BodyPosition::kPike);
+  ScanOptions o;
+  o.somersaults = 2.5;
+  o.l_min = o.l_max = 100;
+  o.max_twists = 1;
+  o.half_twists = true;
+  o.direction = SomersaultDirection::kBackward;
+  const ScanResult s = Scan(HumanBody(), piked, o);
+  ASSERT_EQ(s.rows.size(), 3u);
+  ASSERT_EQ(s.limits.size(), 3u);
+  const double I_pike = SomersaultInertia(HumanBody(), piked);
+  EXPECT_LT(I_pike, 0.8 * SomersaultInertia(HumanBody(), HumanTechnique()));
+  EXPECT_NEAR(s.rows[0].flight_time * 100, 5 * kPi * I_pike, 1e-12 * 100);
+  // half a twist: no core is solved; the limit carries the designer's refusal in degrees
+  EXPECT_EQ(s.rows[1].half_twists, 1);
+  EXPECT_FALSE(s.rows[1].feasible);
+  EXPECT_TRUE(std::isnan(s.rows[1].flight_time));
+  EXPECT_FALSE(s.limits[1].fits_range);
+  EXPECT_NE(s.limits[1].reason.find("1 half twist (0.5 twists) cannot end on the somersault axis"),
+            std::string::npos)
+      << s.limits[1].reason;
+  // one twist backward: the row is the design of its flight
+  const ScanRow& one = s.rows[2];
+  EXPECT_EQ(one.half_twists, 2);
+  ASSERT_TRUE(one.feasible);
+  const Design d = DesignDive(HumanBody(), piked,
+                              {2.5, 1, one.flight_time, false, SomersaultDirection::kBackward});
+  EXPECT_NEAR(d.l, one.l, kSameSolve * one.l);
+  EXPECT_NEAR(d.timings.tau3, one.tau3, kSameSolve);
+  EXPECT_LT(d.dive.L0_B.y(), 0);  // backward
+  // an independent check: the design's dive simulated makes 2.5 backward somersaults, 1 twist
+  const SimulationResult r = Simulate(d.dive);
+  EXPECT_NEAR(r.angles.somersault, 5 * kPi, kLanding);
+  EXPECT_NEAR(std::abs(r.angles.twist - r.intervals.front().angles_start.twist), 2 * kPi, kLanding);
+  EXPECT_EQ(s.max_feasible_half_twists, 2);
+  EXPECT_EQ(s.max_feasible_twists, 1);
+  EXPECT_NE(ScanCsv(s).find("\n0.5,100,nan,nan,nan,nan,0\n1,100,"), std::string::npos)
+      << ScanCsv(s);
+}
+
 TEST(Design, ScanOptionsAreChecked) {
   ScanOptions o;
   o.l_step = 0;

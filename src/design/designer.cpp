@@ -933,6 +933,13 @@ MinimumFlight FindMinimumFlight(const BodyModel& body, const Technique& techniqu
   return MinimumFlightHalfTwists(body, technique, somersaults, 2 * twists, options, direction);
 }
 
+MinimumFlight FindMinimumFlightHalfTwists(const BodyModel& body, const Technique& technique,
+                                          double somersaults, int half_twists,
+                                          const DesignOptions& options,
+                                          SomersaultDirection direction) {
+  return MinimumFlightHalfTwists(body, technique, somersaults, half_twists, options, direction);
+}
+
 namespace {
 
 // Throws kUnreachable for a target with an odd number of half twists, with the angle by which

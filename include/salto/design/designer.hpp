@@ -378,4 +378,12 @@ MinimumFlight FindMinimumFlight(const BodyModel& body, const Technique& techniqu
                                 double somersaults, int twists, const DesignOptions& options = {},
                                 SomersaultDirection direction = SomersaultDirection::kForward);
 
+/// FindMinimumFlight for a number of half twists (>= 1). An odd number needs a technique with
+/// its own stop action (Technique::stop): with the mirrored stop no timing returns L_B onto the
+/// axis (DesignError kNoConvergence).
+MinimumFlight FindMinimumFlightHalfTwists(
+    const BodyModel& body, const Technique& technique, double somersaults, int half_twists,
+    const DesignOptions& options = {},
+    SomersaultDirection direction = SomersaultDirection::kForward);
+
 }  // namespace salto::design
