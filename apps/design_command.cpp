@@ -47,6 +47,7 @@ struct BodyArgs {
   std::string profile = ProfileName(design::Technique{}.profile);
   std::string return_timing = design::ReturnTimingName(design::DesignOptions{}.return_timing);
   double split = design::DesignOptions{}.split;
+  bool no_joint_ranges = false;  // design outside the ranges of motion too
 };
 
 void AddBodyOptions(CLI::App* app, BodyArgs* a, bool body_required) {
@@ -75,6 +76,9 @@ void AddBodyOptions(CLI::App* app, BodyArgs* a, bool body_required) {
   app->add_option("--return", a->return_timing,
                   "timing of the move back: auto, mirror (tau4 = tau2) or adjust (tau4 solved)")
       ->check(CLI::IsMember(ReturnTimingNameList()));
+  app->add_flag("--no-joint-ranges", a->no_joint_ranges,
+                "design even when the technique leaves a coordinate's range of motion (by "
+                "default such a technique exits 2 with the angle and the range)");
   app->add_option(
       "--split", a->split,
       fmt::format("share of the pure somersault done before the twist, 0..1 (default {:g})",
@@ -217,6 +221,7 @@ design::DesignOptions OptionsOf(const BodyArgs& a) {
   design::DesignOptions o;
   o.split = a.split;
   o.return_timing = design::ReturnTimingNamed(a.return_timing).value();  // checked by --return
+  o.within_ranges = !a.no_joint_ranges;
   return o;
 }
 
@@ -458,6 +463,7 @@ int RunDesign(const DesignArgs& a) {
   if (a.body.profile != "cosine") command += " --profile " + a.body.profile;
   if (a.body.return_timing != "auto") command += " --return " + a.body.return_timing;
   if (a.body.split != 0) command += fmt::format(" --split {}", a.body.split);
+  if (a.body.no_joint_ranges) command += " --no-joint-ranges";
   // for a code: what it means, and where the twist was placed
   std::string placed;
   if (coded && coded->twisting_somersault > 0 && n > 0)

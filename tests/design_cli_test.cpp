@@ -240,6 +240,40 @@ TEST(DesignCli, ActionsAndAContactTiltFromTheCommandLine) {
   std::filesystem::remove_all(dir);
 }
 
+// A technique outside a coordinate's range of motion (docs/optimise.md, "Joint ranges") exits 2
+// with the angle and the range in degrees and writes nothing, in design and in scan;
+// --no-joint-ranges designs it, and the file's header repeats the flag.
+TEST(DesignCli, JointRangesRefuseWithTheAngleAndTheRange) {
+  const auto dir = TempDir();
+  const std::string out = (dir / "past.yaml").string();
+  const std::string args =
+      " --body human --code 5132D --flight-time 1.7 --move right_shoulder_abduction:180:-30 "
+      "--move left_shoulder_abduction:180:180 --out " +
+      out;
+  const auto refused = RunCommand(Salto("design" + args));
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("right_shoulder_abduction -30 deg (the twisting shape) is outside "
+                             "the range of motion [-20, 180] deg"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto hip =
+      RunCommand(Salto("scan --body human --move right_shoulder_abduction:180:0 --move "
+                       "left_hip_abduction:0:50 --l-min 80 --l-max 80"));
+  EXPECT_EQ(hip.status, 2) << hip.err;
+  EXPECT_NE(hip.err.find("left_hip_abduction 50 deg (the twisting shape) is outside the range of "
+                         "motion [-20, 45] deg"),
+            std::string::npos)
+      << hip.err;
+  EXPECT_EQ(hip.out, "");
+  const auto allowed = RunCommand(Salto("design -q --no-joint-ranges" + args));
+  ASSERT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_NE(ReadFile(out).find("--move left_shoulder_abduction:180:180 --no-joint-ranges`"),
+            std::string::npos);
+  // the dive lands: 1.5 somersaults and 1 twist with the arm 30 deg across the body
+  ExpectLands(SimulateJson(out, dir), 1.5, 1);
+}
+
 TEST(DesignCli, ScanWritesTheFigureAndTheLargestNumberOfTwists) {
   const auto dir = TempDir();
   const std::string csv = (dir / "scan.csv").string();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "salto/design/designer.hpp"
+#include "salto/design/joint_ranges.hpp"
 #include "salto/design/scan.hpp"
 #include "salto/mass_properties.hpp"
 #include "salto/presets/human.hpp"
@@ -513,6 +514,48 @@ TEST(Design, TheScanDrawsBackwardPikedHalfTwistRows) {
   EXPECT_EQ(s.max_feasible_twists, 1);
   EXPECT_NE(ScanCsv(s).find("\n0.5,100,nan,nan,nan,nan,0\n1,100,"), std::string::npos)
       << ScanCsv(s);
+}
+
+// The ranges of motion: the table's ends are inside (the presets' techniques reach them: arms
+// overhead at 180 deg, the tuck's hips at 120), a degree past an end is outside with both
+// numbers in the message, and the designer and the scan refuse it only when asked to.
+TEST(Design, TechniquesOutsideTheRangesOfMotionAreRefusedWhenAsked) {
+  EXPECT_EQ(OutsideRangesOfMotion(HumanTechniqueIn(BodyPosition::kTuck)), "");
+  EXPECT_EQ(OutsideRangesOfMotion(OneArmTechnique()), "");
+  const RangeOfMotion* arm = RangeOfMotionOf("right_shoulder_abduction");
+  ASSERT_NE(arm, nullptr);
+  EXPECT_EQ(arm->lo_deg, -20);
+  EXPECT_EQ(arm->hi_deg, 180);
+  EXPECT_EQ(RangeOfMotionOf("CA1abduction"), nullptr);  // a Yeadon coordinate: no default
+  Technique t = HumanTechnique();
+  t.changes[0].to = -21 * kPi / 180;
+  EXPECT_NE(OutsideRangesOfMotion(t).find("right_shoulder_abduction -21 deg (the twisting "
+                                          "shape) is outside the range of motion [-20, 180] deg"),
+            std::string::npos)
+      << OutsideRangesOfMotion(t);
+  Technique knee = HumanTechnique();
+  knee.stop = {{"right_shoulder_abduction", kPi, 0, 0.25}, {"left_knee_flexion", -0.1, 0, 0.1}};
+  EXPECT_NE(OutsideRangesOfMotion(knee).find("left_knee_flexion -5.73 deg (a move of the stop "
+                                             "action) is outside the range of motion [0, 135]"),
+            std::string::npos)
+      << OutsideRangesOfMotion(knee);
+  DesignOptions o;
+  o.within_ranges = true;
+  try {
+    DesignDive(HumanBody(), t, {1.5, 1, 1.7}, o);
+    ADD_FAILURE() << "-21 deg of abduction is outside the range";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kBadRequest);
+    EXPECT_NE(std::string(e.what()).find("the technique leaves a joint range: "),
+              std::string::npos);
+  }
+  ScanOptions so;
+  so.design = o;
+  so.l_min = so.l_max = 80;
+  EXPECT_THROW(Scan(HumanBody(), t, so), DesignError);
+  // without the check the technique is designed: the range is the only objection
+  const Design d = DesignDive(HumanBody(), t, {1.5, 1, 1.7});
+  ExpectLands(d, 1.5, 1);
 }
 
 TEST(Design, ScanOptionsAreChecked) {

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "detail/name_table.hpp"
+#include "salto/design/joint_ranges.hpp"
 #include "salto/mass_properties.hpp"
 #include "salto/theory/euler_top.hpp"
 #include "salto/theory/kick.hpp"
@@ -989,6 +990,9 @@ Design DesignDive(const BodyModel& body, const Technique& technique, const Targe
   std::string why;
   if (!options.IsValid(&why)) throw DesignError(Kind::kBadRequest, why);
   CheckTechnique(body, technique);
+  if (options.within_ranges)
+    if (std::string outside = OutsideRangesOfMotion(technique); !outside.empty())
+      throw DesignError(Kind::kBadRequest, "the technique leaves a joint range: " + outside);
   if (!(std::isfinite(target.somersaults) && target.somersaults > 0 && target.somersaults <= 20))
     throw DesignError(Kind::kBadRequest,
                       fmt::format("somersaults must lie in (0, 20]; found {}", target.somersaults));

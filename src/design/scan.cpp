@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "salto/design/joint_ranges.hpp"
+
 namespace salto::design {
 namespace {
 
@@ -152,6 +154,10 @@ ScanResult Scan(const BodyModel& body, const Technique& technique, const ScanOpt
                 const ParallelOptions& parallel) {
   std::string why;
   if (!options.IsValid(&why)) throw DesignError(DesignError::Kind::kBadRequest, why);
+  if (options.design.within_ranges)
+    if (std::string outside = OutsideRangesOfMotion(technique); !outside.empty())
+      throw DesignError(DesignError::Kind::kBadRequest,
+                        "the technique leaves a joint range: " + outside);
   // the kick estimate checks the technique and the somersault shape, and carries I_yy
   const ScanContext context{body, technique, options, EstimateKick(body, technique)};
   std::vector<double> grid;

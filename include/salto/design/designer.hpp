@@ -198,6 +198,12 @@ struct DesignOptions {
   double somersault_tolerance = 1e-10;
   /// Iteration limits of the inner (timing) and outer (momentum) solves.
   int max_iterations = 60;
+  /// Refuse (DesignError kBadRequest, with the angle and the range in degrees) a technique that
+  /// takes a coordinate outside its range of motion (joint_ranges.hpp: OutsideRangesOfMotion;
+  /// coordinates without a known range are not checked). Off by default in the library (the
+  /// optimiser bounds its own candidates); on in `salto design`, `salto scan` and
+  /// salto.design unless asked otherwise.
+  bool within_ranges = false;
 
   /// True when the options are in range; otherwise false with a reason in *error.
   bool IsValid(std::string* error) const;
