@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "progress.hpp"
+#include "salto/design/code_design.hpp"
 #include "salto/design/designer.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/scan.hpp"
@@ -245,15 +246,7 @@ struct DesignArgs {
   bool split_given = false;
 };
 
-// What a dive code asks of the designer: the target, and for a FIG code that twists in one of
-// several somersaults, which one (1-based; 0 when the code leaves the placement open).
-struct CodeTarget {
-  design::DiveCode code;
-  design::Target target;
-  int twisting_somersault = 0;
-  int somersault_digits = 0;
-  design::BodyPosition position = design::BodyPosition::kStraight;
-};
+using CodeTarget = design::CodeRequest;
 
 std::string Ordinal(int k) {
   const char* suffix = k % 10 == 1 && k % 100 != 11   ? "st"
@@ -275,116 +268,38 @@ CodeTarget TargetOfCode(const CodeArgs& a) {
   design::DiveCodeOptions options;
   if (a.direction == "forward") options.fig_direction = design::Direction::kForward;
   if (a.direction == "back") options.fig_direction = design::Direction::kBack;
-  CodeTarget c;
+  design::DiveCode d;
   try {
-    c.code = design::ParseDiveCode(a.code, options);
+    d = design::ParseDiveCode(a.code, options);
   } catch (const design::DiveCodeError& e) {
     throw BadInput(e.what());
   }
-  const design::DiveCode& d = c.code;
-  const std::string what = fmt::format("{} ({})", d.text, d.Describe());
   if (d.notation == design::Notation::kWorldAquatics && !a.direction.empty())
     throw BadInput(
         fmt::format("--direction: {} is a World Aquatics dive number, which names its "
                     "direction ({}); --direction is for FIG codes",
                     d.text, design::DirectionName(d.direction)));
-  if (d.position == design::Position::kPike) c.position = design::BodyPosition::kPike;
-  if (d.position == design::Position::kTuck) c.position = design::BodyPosition::kTuck;
-  int twisting = 0, twisting_count = 0;
-  std::string per_somersault;
-  for (size_t i = 0; i < d.half_twists_per_somersault.size(); ++i) {
-    const int h = d.half_twists_per_somersault[i];
-    per_somersault += fmt::format("{}{:g}", i == 0 ? "" : " + ", h / 2.0);
-    if (h > 0) twisting = static_cast<int>(i) + 1, ++twisting_count;
+  try {
+    return design::RequestOfCode(d, a.flight_time);
+  } catch (const design::DesignError& e) {
+    throw BadInput(design::Describe(e));
   }
-  if (twisting_count > 1)
-    throw BadInput(
-        fmt::format("{}: twists in {} somersaults ({} twists): the designer twists in one phase "
-                    "(the move, stage 3 and the move back), so a code that twists in more than "
-                    "one somersault is not designable yet",
-                    what, twisting_count, per_somersault));
-  c.somersault_digits = static_cast<int>(d.half_twists_per_somersault.size());
-  if (c.somersault_digits >= 2) c.twisting_somersault = twisting;
-  if (c.twisting_somersault > 0 && a.split_given)
-    throw BadInput(
-        fmt::format("--split: {} places the twist in the {} somersault, which sets the "
-                    "split; leave out --split",
-                    what, Ordinal(c.twisting_somersault)));
-  c.target.somersaults = d.somersaults();
-  c.target.twists = d.half_twists / 2;
-  c.target.plus_half_twist = d.half_twists % 2 == 1;
-  c.target.flight_time = a.flight_time;
-  c.target.direction = d.SomersaultSign() < 0 ? design::SomersaultDirection::kBackward
-                                              : design::SomersaultDirection::kForward;
-  return c;
 }
 
-// The split that puts the twisting phase (stages 2-4) inside somersault k of a FIG code: at
-// take-off for the first, at the end for the last, centred in between. Throws BadInput when the
-// phase is longer than that somersault. `d` is a design with split 0 (the split changes neither l
-// nor the stage 2-4 timings).
-double SplitForSomersault(const CodeTarget& c, const design::Design& d) {
-  const double m = c.target.somersaults;
-  // turns of pure somersault (stages 1 and 5, at the rate l / I_yy)
-  const double pure =
-      d.l * (d.timings.tau1 + d.timings.tau5) / d.kick.somersault_inertia / (2 * std::numbers::pi);
-  const double phase = m - pure;  // turns during stages 2-4
-  const int k = c.twisting_somersault;
-  const double window = std::min<double>(k, m) - (k - 1);
-  if (phase > window)
-    throw BadInput(fmt::format(
-        "no such dive: {}: the twist of the {} somersault does not fit in it: the twisting phase "
-        "(the move, stage 3 and the move back) takes {:.3f} somersaults at l = {:.3f} kg m^2/s",
-        c.code.text, Ordinal(k), phase, d.l));
-  if (k == 1 || pure <= 0) return 0;
-  if (k == c.somersault_digits) return 1;
-  return std::clamp((k - 1 + (window - phase) / 2) / pure, 0.0, 1.0);
-}
-
-// A piked or tucked code needs a somersault shape that turns with well under the moment of the
-// straight shape it twists in: at most this share of the twisting shape's I_yy. The human's
-// pike holds 0.62 of it, its tuck 0.53; a layout with one arm overhead 1.05.
-constexpr double kPositionShare = 0.8;
-
-// Throws BadInput (exit 2) when the technique's somersault shape is not piked or tucked enough
-// for the code, with both moments.
+// Refuses (exit 2) a somersault shape that is not piked or tucked enough for the code: the
+// designer's refusal for a design of the code at its shortest useful flight.
 void CheckPosition(const CodeTarget& c, const BodyModel& body, const design::Technique& t) {
   const design::KickEstimate k = design::EstimateKick(body, t);
-  const double share = k.somersault_inertia / k.twisting_shape_inertia;
-  if (share <= kPositionShare) return;
-  const char* shape = c.position == design::BodyPosition::kPike ? "piked" : "tucked";
+  if (k.somersault_inertia <= design::kPositionShare * k.twisting_shape_inertia) return;
   throw BadInput(fmt::format(
       "no such dive: {} ({}): the {} somersault needs a somersault shape that turns with at "
       "most {:g} of the moment of the shape it twists in; this technique's somersault shape "
       "has I_yy = {:.3f} kg m^2, {:.2f} of the twisting shape's {:.3f} kg m^2 (the human preset "
       "pikes and tucks at the hips: --body human, or hold the hips with --move)",
-      c.code.text, c.code.Describe(), shape, kPositionShare, k.somersault_inertia, share,
+      c.code.text, c.code.Describe(),
+      c.position == design::BodyPosition::kPike ? "piked" : "tucked", design::kPositionShare,
+      k.somersault_inertia, k.somersault_inertia / k.twisting_shape_inertia,
       k.twisting_shape_inertia));
-}
-
-// A piked or tucked technique whose stop action cannot bring L_B back onto the axis at any
-// (tau3, tau4) (the tuck's legs swing far forward: the body is strongly front-back asymmetric)
-// leaves the momentum solve without a root. For a code that asks for the position this is no
-// such dive with the technique: exit 2 with the nearest approach at the momentum of a pure
-// somersault in the flight. Returns when the core does converge there (the failure is
-// elsewhere).
-void RefuseUnreturnedPosition(const CodeTarget& c, const BodyModel& body,
-                              const design::Technique& t, const design::Target& target,
-                              const design::DesignOptions& options) {
-  const design::KickEstimate k = design::EstimateKick(body, t);
-  const double l =
-      2 * std::numbers::pi * target.somersaults * k.somersault_inertia / target.flight_time;
-  try {
-    design::SolveTwistCoreHalfTwists(body, t, target.half_twists(), l, options, target.direction);
-  } catch (const design::DesignError& e) {
-    if (e.kind() != design::DesignError::Kind::kNoConvergence) return;
-    throw BadInput(fmt::format(
-        "no such dive: {} ({}): the {} technique's stop action does not bring L_B back onto the "
-        "somersault axis: {}; the adjusted length of the stop action (tau4) is its only "
-        "freedom",
-        c.code.text, c.code.Describe(),
-        c.position == design::BodyPosition::kPike ? "piked" : "tucked", e.what()));
-  }
 }
 
 int RunDesign(const DesignArgs& a) {
@@ -410,27 +325,19 @@ int RunDesign(const DesignArgs& a) {
   const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
   const Resolved r = Resolve(a.body, position);
   design::DesignOptions options = OptionsOf(a.body);
-  if (position != design::BodyPosition::kStraight) {
-    try {
-      CheckPosition(*coded, *r.body, r.technique);
-    } catch (const design::DesignError& e) {
-      return Report(e);
-    }
-    // piked or tucked before and after the twist, unless the code or --split place it
-    if (!a.split_given && coded->twisting_somersault == 0) options.split = 0.5;
-  }
+  if (coded && coded->twisting_somersault > 0 && a.split_given)
+    throw BadInput(fmt::format(
+        "--split: {} ({}) places the twist in the {} somersault, which sets the split; leave "
+        "out --split",
+        coded->code.text, coded->code.Describe(), Ordinal(coded->twisting_somersault)));
   std::optional<design::Design> designed;
   try {
-    designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
-    if (coded && coded->twisting_somersault > 0 && target.twists > 0) {
-      options.split = SplitForSomersault(*coded, *designed);
-      if (options.split != 0)
-        designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
-    }
+    if (coded)
+      designed.emplace(design::DesignCodeDive(*r.body, r.technique, *coded, options, a.split_given,
+                                              &options.split));
+    else
+      designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
   } catch (const design::DesignError& e) {
-    if (e.kind() == design::DesignError::Kind::kNoConvergence &&
-        position != design::BodyPosition::kStraight)
-      RefuseUnreturnedPosition(*coded, *r.body, r.technique, target, options);
     return Report(e);
   }
   design::Design& d = *designed;

@@ -13,6 +13,7 @@
 
 #include "common.hpp"
 #include "design_common.hpp"
+#include "salto/design/code_design.hpp"
 #include "salto/design/designer.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/scan.hpp"
@@ -238,6 +239,8 @@ void RegisterDesign(py::module_& m) {
     design["direction"] =
         target.direction == design::SomersaultDirection::kBackward ? "backward" : "forward";
     design["plus_half_twist"] = target.plus_half_twist;
+    // the fronts refuse techniques outside the ranges of motion unless told otherwise
+    design["joint_ranges"] = true;
     scan["somersaults"] = scan_options.somersaults;
     scan["max_twists"] = scan_options.max_twists;
     scan["l_min"] = scan_options.l_min;
@@ -280,13 +283,30 @@ void RegisterDesign(py::module_& m) {
       "_design",
       [](const py::object& body_arg, double somersaults, int twists, double flight_time,
          double move_time, const py::object& moves, const std::string& profile,
-         const std::string& return_timing, double split, const py::object& name,
+         const std::string& return_timing, const py::object& split, const py::object& name,
          const py::object& start, const py::object& stop, double contact_tilt,
-         const std::string& direction, bool plus_half_twist, const std::string& position) {
+         const std::string& direction, bool plus_half_twist, const std::string& code,
+         bool joint_ranges) {
         const ResolvedBody body = ResolveBody(body_arg);
-        const design::BodyPosition shape = position == "pike"   ? design::BodyPosition::kPike
-                                           : position == "tuck" ? design::BodyPosition::kTuck
-                                                                : design::BodyPosition::kStraight;
+        design::Target target{somersaults, twists, flight_time};
+        target.plus_half_twist = plus_half_twist;
+        if (direction == "backward")
+          target.direction = design::SomersaultDirection::kBackward;
+        else if (direction != "forward")
+          throw py::value_error("direction: found '" + direction +
+                                "'; expected forward or backward");
+        // a code sets the target, the somersault shape and where the twist lies, as --code
+        std::optional<design::CodeRequest> request;
+        if (!code.empty()) {
+          try {
+            request = design::RequestOfCode(design::ParseDiveCode(code), flight_time);
+          } catch (const design::DiveCodeError& e) {
+            throw py::value_error(std::string("code: ") + e.what());
+          }
+          target = request->target;
+        }
+        const design::BodyPosition shape =
+            request ? request->position : design::BodyPosition::kStraight;
         design::Technique t;
         if (body.preset == "human" && shape != design::BodyPosition::kStraight &&
             py::len(moves) == 0)
@@ -303,18 +323,16 @@ void RegisterDesign(py::module_& m) {
              stop.cast<std::vector<std::tuple<std::string, double, double, double>>>())
           t.stop.push_back({coordinate, to, at, duration, p});
         t.contact_tilt = contact_tilt;
-        const design::DesignOptions o = OptionsOf(return_timing, split);
-        design::Target target{somersaults, twists, flight_time};
-        target.plus_half_twist = plus_half_twist;
-        if (direction == "backward")
-          target.direction = design::SomersaultDirection::kBackward;
-        else if (direction != "forward")
-          throw py::value_error("direction: found '" + direction +
-                                "'; expected forward or backward");
+        design::DesignOptions o = OptionsOf(
+            return_timing, split.is_none() ? design::DesignOptions{}.split : split.cast<double>());
+        o.within_ranges = joint_ranges;
         std::optional<design::Design> d;
         {
           py::gil_scoped_release release;
-          d.emplace(design::DesignDive(*body.model, t, target, o));
+          if (request)
+            d.emplace(design::DesignCodeDive(*body.model, t, *request, o, !split.is_none()));
+          else
+            d.emplace(design::DesignDive(*body.model, t, target, o));
         }
         if (!name.is_none()) d->dive.name = name.cast<std::string>();
         return DesignDict(*d);
@@ -322,7 +340,7 @@ void RegisterDesign(py::module_& m) {
       py::arg("body"), py::arg("somersaults"), py::arg("twists"), py::arg("flight_time"),
       py::arg("move_time"), py::arg("moves"), py::arg("profile"), py::arg("return_timing"),
       py::arg("split"), py::arg("name"), py::arg("start"), py::arg("stop"), py::arg("contact_tilt"),
-      py::arg("direction"), py::arg("plus_half_twist"), py::arg("position"));
+      py::arg("direction"), py::arg("plus_half_twist"), py::arg("code"), py::arg("joint_ranges"));
 
   m.def(
       "_scan",
@@ -357,21 +375,6 @@ void RegisterDesign(py::module_& m) {
       py::arg("split"), py::arg("threads"), py::arg("progress"));
 
   m.def("_scan_csv", &design::ScanCsv, py::arg("scan"));
-
-  // what salto.design(code=...) needs of a dive code: (somersaults, half twists, somersault
-  // sign, position name); a malformed code raises ValueError with the parser's message
-  m.def(
-      "_dive_code",
-      [](const std::string& text) {
-        try {
-          const design::DiveCode c = design::ParseDiveCode(text);
-          return py::make_tuple(c.somersaults(), c.half_twists, c.SomersaultSign(),
-                                std::string(design::PositionName(c.position)));
-        } catch (const design::DiveCodeError& e) {
-          throw py::value_error(std::string("code: ") + e.what());
-        }
-      },
-      py::arg("code"));
 }
 
 }  // namespace salto::python

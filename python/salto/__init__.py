@@ -158,13 +158,6 @@ def _actions(moves, what):
                    ("left_hip_abduction", -20, 0.1, 0.2))]
 
 
-def _code_target(code):
-    """(somersaults, twists, plus_half_twist, direction, position) of a dive code."""
-    somersaults, half, sign, position = _salto._dive_code(str(code))
-    return (somersaults, half // 2, half % 2 == 1, "backward" if sign < 0 else "forward",
-            position if position in ("pike", "tuck") else "straight")
-
-
 def _deg_to_rad(x):
     # the same product as the command line's --move (degrees times pi / 180)
     return x * (_math.pi / 180)
@@ -571,9 +564,10 @@ def report(dive, samples=_REPORT["samples"], rtol=_REPORT["rtol"]):
 def design(body="one_arm_diver", somersaults=_DESIGN["somersaults"], twists=_DESIGN["twists"],
            flight_time=_DESIGN["flight_time"], move_time=_DESIGN["move_time"], moves=None,
            profile=_DESIGN["profile"], return_timing=_DESIGN["return_timing"],
-           split=_DESIGN["split"], name=None, start=None, stop=None,
+           split=None, name=None, start=None, stop=None,
            contact_tilt=_DESIGN["contact_tilt"], direction=_DESIGN["direction"],
-           plus_half_twist=_DESIGN["plus_half_twist"], code=None):
+           plus_half_twist=_DESIGN["plus_half_twist"], code=None,
+           joint_ranges=_DESIGN["joint_ranges"]):
     """Design a twisting somersault, as `salto design` (docs/design.md).
 
     Finds the take-off momentum l and the stage timings tau1 .. tau5 that make `somersaults`
@@ -601,7 +595,10 @@ def design(body="one_arm_diver", somersaults=_DESIGN["somersaults"], twists=_DES
     return_timing : str, optional
         "auto", "mirror" (tau4 = tau2) or "adjust" (tau4 solved for).
     split : float, optional
-        Share of the pure somersault before the twist, 0 .. 1.
+        Share of the pure somersault before the twist, 0 .. 1. None: 0, or what the code
+        asks for (as --code without --split): a FIG code's twisting somersault sets it, a
+        piked or tucked World Aquatics code takes 0.5. A split with a FIG code that places
+        its twist is a DesignError (kind "bad_request").
     name : str, optional
         The designed dive's name.
     start : sequence of (str, float, float, float) or str, optional
@@ -617,9 +614,14 @@ def design(body="one_arm_diver", somersaults=_DESIGN["somersaults"], twists=_DES
     plus_half_twist : bool, optional
         Half a twist more than `twists` (needs a stop action of its own to end on the axis).
     code : str, optional
-        A World Aquatics or FIG dive code: it sets somersaults, twists, plus_half_twist and
-        direction, and for a piked or tucked code on the human preset (without moves) the
-        piked or tucked technique. The split stays as given.
+        A World Aquatics or FIG dive code, as --code: it sets somersaults, twists,
+        plus_half_twist and direction, for a piked or tucked code on the human preset (without
+        moves) the piked or tucked technique, and for a FIG code that twists in a later
+        somersault (802/: full out) the split that puts the twist there.
+    joint_ranges : bool, optional
+        Refuse a technique that takes a coordinate outside its range of motion (DesignError,
+        kind "bad_request", with the angle and the range); False designs anyway, as
+        --no-joint-ranges.
 
     Returns
     -------
@@ -636,14 +638,12 @@ def design(body="one_arm_diver", somersaults=_DESIGN["somersaults"], twists=_DES
     ValueError
         A malformed moves entry, an unknown profile, return_timing or body.
     """
-    position = "straight"
-    if code is not None:
-        somersaults, twists, plus_half_twist, direction, position = _code_target(code)
     return _build(DesignResult, _salto._design(
         _body(body), float(somersaults), int(twists), float(flight_time), float(move_time),
-        _moves(moves), profile, return_timing, float(split), name, _actions(start, "start"),
-        _actions(stop, "stop"), _deg_to_rad(float(contact_tilt)), str(direction),
-        bool(plus_half_twist), position))
+        _moves(moves), profile, return_timing, None if split is None else float(split), name,
+        _actions(start, "start"), _actions(stop, "stop"), _deg_to_rad(float(contact_tilt)),
+        str(direction), bool(plus_half_twist), "" if code is None else str(code),
+        bool(joint_ranges)))
 
 
 def scan(body="one_arm_diver", somersaults=_SCAN["somersaults"], max_twists=_SCAN["max_twists"],

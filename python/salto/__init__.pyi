@@ -512,10 +512,10 @@ def report(dive: _DiveOrPath, samples: int = 2000, rtol: float = 1e-12) -> str: 
 def design(body: _Body = "one_arm_diver", somersaults: float = 1.5, twists: int = 1,
            flight_time: float = 1.7, move_time: float = 0.25, moves: _Moves = None,
            profile: _Profile = "cosine", return_timing: _ReturnTiming = "auto",
-           split: float = 0.0, name: str | None = None, start: _Actions = None,
+           split: float | None = None, name: str | None = None, start: _Actions = None,
            stop: _Actions = None, contact_tilt: float = 0.0,
            direction: Literal["forward", "backward"] = "forward", plus_half_twist: bool = False,
-           code: str | None = None) -> DesignResult: ...
+           code: str | None = None, joint_ranges: bool = True) -> DesignResult: ...
 def scan(body: _Body = "one_arm_diver", somersaults: float = 1.5, max_twists: int = 4,
          l_min: float = 40.0, l_max: float = 160.0, l_step: float = 5.0,
          flight_min: float = 1.5, flight_max: float = 2.0, move_time: float = 0.25,

@@ -267,6 +267,31 @@ def test_design_by_code_and_with_actions_matches_the_command_line():
         salto.design(direction="sideways")
 
 
+def test_design_by_a_fig_code_places_its_twist_as_the_command_line():
+    # 802/ (full out): the twist in the 2nd somersault, the pure somersault first (split 1),
+    # the same file as --code 802/; 820/ (full in) twists at take-off (split 0)
+    out = salto.design("one_arm_diver", code="802/", flight_time=1.7, name="802/")
+    text = designed_file("--body", "one_arm_diver", "--code", "802/", "--flight-time", "1.7",
+                         "--name", "802/")
+    assert salto.expand(out.dive) == without_comments(text)
+    assert out.timings.tau5 == 0 and out.timings.tau1 > 0.5
+    full_in = salto.design("one_arm_diver", code="820/", flight_time=1.7)
+    assert full_in.timings.tau1 == 0 and full_in.timings.tau5 > 0.5
+    # the same momentum: where the twist lies does not change the end state
+    assert abs(out.l - full_in.l) < 1e-9 * out.l
+    with pytest.raises(salto.DesignError, match="places the twist in the 2nd somersault") as info:
+        salto.design("one_arm_diver", code="802/", flight_time=1.7, split=0.5)
+    assert info.value.kind == "bad_request"
+    # a technique outside a range of motion: refused with the numbers, unless asked
+    arm = ["right_shoulder_abduction:180:-30", "left_shoulder_abduction:180:180"]
+    with pytest.raises(salto.DesignError, match=r"-30 deg \(the twisting shape\) is outside the "
+                       r"range of motion \[-20, 180\] deg") as info:
+        salto.design("human", code="5132D", flight_time=1.7, moves=arm)
+    assert info.value.kind == "bad_request"
+    d = salto.design("human", code="5132D", flight_time=1.7, moves=arm, joint_ranges=False)
+    assert abs(d.check.final.somersaults - 1.5) < 1e-6
+
+
 def test_design_rejects_bad_requests():
     with pytest.raises(salto.DesignError, match=r"somersaults must lie in \(0, 20\]") as info:
         salto.design(somersaults=0)
