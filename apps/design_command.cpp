@@ -17,6 +17,7 @@
 #include "salto/design/designer.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/scan.hpp"
+#include "salto/design/technique_search.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
@@ -168,6 +169,16 @@ std::string DescribeTechnique(const design::Technique& t) {
   return text;
 }
 
+// The body and the technique, for the report and the file's comment.
+std::string DescribeResolved(const BodyArgs& a, design::BodyPosition position,
+                             const design::Technique& t) {
+  const char* shape = position == design::BodyPosition::kPike   ? ", piked"
+                      : position == design::BodyPosition::kTuck ? ", tucked"
+                                                                : "";
+  return fmt::format("{}{}; move {} in {} s ({})", a.body, shape, DescribeTechnique(t), a.move_time,
+                     a.profile);
+}
+
 // position: the somersault shape a dive code asks for; the human preset's technique holds it
 Resolved Resolve(const BodyArgs& a,
                  design::BodyPosition position = design::BodyPosition::kStraight) {
@@ -210,12 +221,15 @@ Resolved Resolve(const BodyArgs& a,
   r.technique.contact_tilt = a.contact_tilt * kRadiansPerDegree;
   std::string why;
   if (!r.technique.IsValid(*r.body, &why)) throw BadInput("--move: " + why);
-  const char* shape = position == design::BodyPosition::kPike   ? ", piked"
-                      : position == design::BodyPosition::kTuck ? ", tucked"
-                                                                : "";
-  r.description = fmt::format("{}{}; move {} in {} s ({})", a.body, shape,
-                              DescribeTechnique(r.technique), a.move_time, a.profile);
+  r.description = DescribeResolved(a, position, r.technique);
   return r;
+}
+
+// The human preset with its own technique (no --move, --start, --stop, --contact-tilt): the
+// designer may search among the techniques its coordinates allow.
+bool Searchable(const BodyArgs& a) {
+  return a.body == "human" && a.moves.empty() && a.start.empty() && a.stop.empty() &&
+         a.contact_tilt == 0;
 }
 
 design::DesignOptions OptionsOf(const BodyArgs& a) {
@@ -323,7 +337,7 @@ int RunDesign(const DesignArgs& a) {
   const design::Target target =
       coded ? coded->target : design::Target{a.somersaults, a.twists, a.flight_time};
   const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
-  const Resolved r = Resolve(a.body, position);
+  Resolved r = Resolve(a.body, position);
   design::DesignOptions options = OptionsOf(a.body);
   if (coded && coded->twisting_somersault > 0 && a.split_given)
     throw BadInput(fmt::format(
@@ -331,15 +345,38 @@ int RunDesign(const DesignArgs& a) {
         "out --split",
         coded->code.text, coded->code.Describe(), Ordinal(coded->twisting_somersault)));
   std::optional<design::Design> designed;
+  double split = options.split;
+  auto design_one = [&](const design::Technique& t) {
+    return coded ? design::DesignCodeDive(*r.body, t, *coded, options, a.split_given, &split)
+                 : design::DesignDive(*r.body, t, target, options);
+  };
+  // the preset's technique, or the first of the body's others that lands
+  std::string search;
   try {
-    if (coded)
-      designed.emplace(design::DesignCodeDive(*r.body, r.technique, *coded, options, a.split_given,
-                                              &options.split));
-    else
-      designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
+    if (Searchable(a.body)) {
+      std::vector<design::TechniqueCandidate> candidates =
+          design::CandidateTechniques(*r.body, position, a.body.move_time);
+      for (design::TechniqueCandidate& c : candidates) c.technique.profile = r.technique.profile;
+      design::SearchResult found = design::SearchTechniques(candidates, design_one);
+      designed = std::move(found.design);
+      const design::TechniqueCandidate& chosen = candidates[found.chosen];
+      r.technique = chosen.technique;
+      r.description = DescribeResolved(a.body, position, r.technique);
+      // said only when the preset's own technique did not land
+      if (found.chosen > 0) {
+        std::string refused;
+        for (const std::string& why : found.refused) refused += "; " + why;
+        search = fmt::format(
+            "{}, the {} of the {} techniques the body's coordinates allow, tried in order{}",
+            chosen.name, Ordinal(found.chosen + 1), candidates.size(), refused);
+      }
+    } else {
+      designed.emplace(design_one(r.technique));
+    }
   } catch (const design::DesignError& e) {
     return Report(e);
   }
+  options.split = split;
   design::Design& d = *designed;
   const bool backward = target.direction == design::SomersaultDirection::kBackward;
   const double m = target.somersaults;
@@ -380,14 +417,15 @@ int RunDesign(const DesignArgs& a) {
       coded ? fmt::format("# {}: {}{}.\n", coded->code.text, coded->code.Describe(),
                           placed.empty() ? "" : "; " + placed)
             : "";
+  const std::string technique_line = search.empty() ? "" : "# Technique: " + search + ".\n";
   const std::string header = fmt::format(
       "# Designed by `{}` (docs/design.md):\n"
-      "{}"
+      "{}{}"
       "# {} somersaults{} with {} twist{} in {} s of flight; {}.\n"
       "# l = {:.9f} kg m^2/s{}; {}{}.\n"
       "# Checked with salto simulate: {}.\n",
-      command, code_line, m, backward ? " backward" : "", n, n == 1 ? "" : "s", a.flight_time,
-      r.description, d.l, backward ? " (L_B(0) = (0, -l, 0))" : "", stages,
+      command, code_line, technique_line, m, backward ? " backward" : "", n, n == 1 ? "" : "s",
+      a.flight_time, r.description, d.l, backward ? " (L_B(0) = (0, -l, 0))" : "", stages,
       d.return_adjusted ? " (tau4 adjusted)" : "", check);
   // a body file is named as seen from the written file's folder
   namespace fs = std::filesystem;
@@ -400,6 +438,7 @@ int RunDesign(const DesignArgs& a) {
   if (coded)
     std::cout << fmt::format("code               {}: {}{}\n", coded->code.text,
                              coded->code.Describe(), placed.empty() ? "" : "; " + placed);
+  if (!search.empty()) std::cout << "technique          " << search << "\n";
   std::cout << fmt::format(
       "designed dive: {} somersaults{}, {} twist{}, flight {} s\n"
       "  body and move      {}\n"

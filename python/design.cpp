@@ -17,6 +17,7 @@
 #include "salto/design/designer.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/scan.hpp"
+#include "salto/design/technique_search.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
 
@@ -326,13 +327,26 @@ void RegisterDesign(py::module_& m) {
         design::DesignOptions o = OptionsOf(
             return_timing, split.is_none() ? design::DesignOptions{}.split : split.cast<double>());
         o.within_ranges = joint_ranges;
+        auto design_one = [&](const design::Technique& technique) {
+          return request
+                     ? design::DesignCodeDive(*body.model, technique, *request, o, !split.is_none())
+                     : design::DesignDive(*body.model, technique, target, o);
+        };
+        // the human preset's own technique: the search among the body's others, as the command
+        const bool search = body.preset == "human" && py::len(moves) == 0 && py::len(start) == 0 &&
+                            py::len(stop) == 0 && contact_tilt == 0;
+        std::vector<design::TechniqueCandidate> candidates;
+        if (search) {
+          candidates = design::CandidateTechniques(*body.model, shape, move_time);
+          for (design::TechniqueCandidate& c : candidates) c.technique.profile = p;
+        }
         std::optional<design::Design> d;
         {
           py::gil_scoped_release release;
-          if (request)
-            d.emplace(design::DesignCodeDive(*body.model, t, *request, o, !split.is_none()));
+          if (search)
+            d = std::move(design::SearchTechniques(candidates, design_one).design);
           else
-            d.emplace(design::DesignDive(*body.model, t, target, o));
+            d.emplace(design_one(t));
         }
         if (!name.is_none()) d->dive.name = name.cast<std::string>();
         return DesignDict(*d);

@@ -351,6 +351,40 @@ std::string HeaderCommand(const std::string& file) {
   return a == std::string::npos || b == std::string::npos ? "" : text.substr(a + 7, b - a - 7);
 }
 
+// The human preset's arm action cannot twist 3 times in 1.5 somersaults in 1.7 s (it needs
+// 15.5 s): the designer searches on and designs 5136D with the second technique of its list,
+// says which and why, and the header's command (no --move) makes the same file again.
+TEST(DesignCli, TheSearchChoosesTheFirstTechniqueThatLands) {
+  const auto dir = TempDir();
+  const std::string out = (dir / "5136D.yaml").string();
+  const auto r =
+      RunCommand(Salto("design --body human --code 5136D --flight-time 1.7 --out " + out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("technique          arms from a T, the right one across the hips, the "
+                       "2nd of the 3 techniques the body's coordinates allow, tried in order; "
+                       "the right arm down from overhead: no such dive: 3 twists with 1.5 "
+                       "somersaults need at least 15.542 s of flight"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("move right_shoulder_abduction 90 -> -20 deg, left_shoulder_abduction 90 "
+                       "-> 180 deg"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(ReadFile(out).find("\n# Technique: arms from a T"), std::string::npos);
+  ExpectLands(SimulateJson(out, dir), 1.5, 3);
+  const std::string again = (dir / "again.yaml").string();
+  ASSERT_EQ(RunCommand(Salto(HeaderCommand(out) + " -q --out " + again)).status, 0);
+  EXPECT_EQ(ReadFile(out), ReadFile(again));
+  // with the technique given (--move) there is no search: the preset's refusal stands
+  const auto given = RunCommand(
+      Salto("design --body human --code 5136D --flight-time 1.7 --move "
+            "right_shoulder_abduction:180:0 --move left_shoulder_abduction:180:180 --out " +
+            (dir / "never.yaml").string()));
+  EXPECT_EQ(given.status, 2) << given.err;
+  EXPECT_NE(given.err.find("need at least 15.542 s of flight"), std::string::npos) << given.err;
+  EXPECT_EQ(given.err.find("other techniques"), std::string::npos) << given.err;
+}
+
 TEST(DesignCli, ACodeAndTheExplicitOptionsDesignTheSameDive) {
   const auto dir = TempDir();
   const std::string a = (dir / "code.yaml").string(), b = (dir / "explicit.yaml").string();

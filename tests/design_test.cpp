@@ -12,6 +12,7 @@
 #include "salto/design/designer.hpp"
 #include "salto/design/joint_ranges.hpp"
 #include "salto/design/scan.hpp"
+#include "salto/design/technique_search.hpp"
 #include "salto/mass_properties.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
@@ -556,6 +557,56 @@ TEST(Design, TechniquesOutsideTheRangesOfMotionAreRefusedWhenAsked) {
   // without the check the technique is designed: the range is the only objection
   const Design d = DesignDive(HumanBody(), t, {1.5, 1, 1.7});
   ExpectLands(d, 1.5, 1);
+}
+
+// The search's list and order: three techniques for the human in a layout or a pike, the
+// preset's alone for a tuck and for the one-arm diver; every one inside the ranges of motion.
+// The search takes the first that lands, stops at a bad request, and when none lands throws
+// the first one's error with the others' reasons.
+TEST(Design, TheSearchTriesTheBodysTechniquesInOrder) {
+  const auto straight = CandidateTechniques(HumanBody(), BodyPosition::kStraight);
+  ASSERT_EQ(straight.size(), 3u);
+  EXPECT_EQ(CandidateTechniques(HumanBody(), BodyPosition::kPike).size(), 3u);
+  EXPECT_EQ(CandidateTechniques(HumanBody(), BodyPosition::kTuck).size(), 1u);
+  EXPECT_EQ(CandidateTechniques(OneArm(), BodyPosition::kStraight).size(), 1u);
+  for (const BodyPosition p : {BodyPosition::kStraight, BodyPosition::kPike})
+    for (const TechniqueCandidate& c : CandidateTechniques(HumanBody(), p)) {
+      EXPECT_TRUE(c.technique.IsValid(HumanBody(), nullptr)) << c.name;
+      EXPECT_EQ(OutsideRangesOfMotion(c.technique), "") << c.name;
+    }
+  // 3 twists in 1.7 s: the preset's arm needs 15.5 s, the T arms with the right one across land
+  const Target three{1.5, 3, 1.7};
+  const SearchResult found = SearchTechniques(
+      straight, [&](const Technique& t) { return DesignDive(HumanBody(), t, three); });
+  EXPECT_EQ(found.chosen, 1);
+  ASSERT_EQ(found.refused.size(), 1u);
+  EXPECT_NE(found.refused[0].find(NeedAtLeast(15.542)), std::string::npos) << found.refused[0];
+  ExpectLands(*found.design, 1.5, 3);
+  // the same technique designed on its own is the same dive
+  const Design alone = DesignDive(HumanBody(), straight[1].technique, three);
+  EXPECT_EQ(alone.l, found.design->l);
+  // a bad request ends the search at once; no landing throws the first error with the others'
+  int calls = 0;
+  EXPECT_THROW(SearchTechniques(straight,
+                                [&](const Technique&) -> Design {
+                                  ++calls;
+                                  throw DesignError(DesignError::Kind::kBadRequest, "bad");
+                                }),
+               DesignError);
+  EXPECT_EQ(calls, 1);
+  try {
+    SearchTechniques(straight, [&](const Technique& t) -> Design {
+      throw DesignError(DesignError::Kind::kFlightTooShort,
+                        &t == &straight[0].technique ? "first" : "later");
+    });
+    ADD_FAILURE() << "nothing lands";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kFlightTooShort);
+    EXPECT_EQ(std::string(e.what()),
+              "first; other techniques: arms from a T, the right one across the hips: no such "
+              "dive: later; arms from a T, the right one across the hips, the left leg "
+              "crossed: no such dive: later");
+  }
 }
 
 TEST(Design, ScanOptionsAreChecked) {

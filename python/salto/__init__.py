@@ -623,6 +623,11 @@ def design(body="one_arm_diver", somersaults=_DESIGN["somersaults"], twists=_DES
         kind "bad_request", with the angle and the range); False designs anyway, as
         --no-joint-ranges.
 
+    On the human preset with its own technique (no moves, start, stop or contact_tilt), when
+    that technique does not land the dive the designer tries the body's others in a fixed order
+    and designs with the first that lands, as `salto design` (docs/design.md, "The search
+    among techniques"); r.dive holds the technique chosen.
+
     Returns
     -------
     DesignResult

@@ -290,6 +290,11 @@ def test_design_by_a_fig_code_places_its_twist_as_the_command_line():
     assert info.value.kind == "bad_request"
     d = salto.design("human", code="5132D", flight_time=1.7, moves=arm, joint_ranges=False)
     assert abs(d.check.final.somersaults - 1.5) < 1e-6
+    # the search among the human's techniques: 5136D with the second, as the command line
+    d = salto.design("human", code="5136D", flight_time=1.7, name="5136D")
+    text = designed_file("--body", "human", "--code", "5136D", "--flight-time", "1.7",
+                         "--name", "5136D")
+    assert salto.expand(d.dive) == without_comments(text)
 
 
 def test_design_rejects_bad_requests():
