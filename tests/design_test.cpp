@@ -472,6 +472,53 @@ TEST(Design, OddHalfTwistsCannotStopOnTheAxis) {
   }
 }
 
+// A stop action of its own (the arm back up over 0.4 s, quintic: not the mirror) does not stop
+// 1.5 twists on the axis either: the designer refuses with kUnreachable and the nearest
+// approach (exit 2 from the command line, not "did not converge"). Checked by an independent
+// scan of tau3 with the stop at its own length: the reported angle is that scan's minimum, and
+// it exceeds the start's tilt (the stop turns L_B back by about the start's rotation reversed,
+// which at an odd half twist adds to the tilt instead of undoing it, docs/design.md).
+TEST(Design, AnOwnStopActionRefusesOddHalfTwistsWithTheNearestApproach) {
+  Technique t = OneArmTechnique();
+  t.stop = {{"right_arm_abduction", kPi, 0, 0.4, Profile::kQuintic}};
+  Target target{1.5, 1, 1.7};
+  target.plus_half_twist = true;
+  std::string what;
+  try {
+    DesignDive(OneArm(), t, target);
+    ADD_FAILURE() << "1.5 twists with the arm's own stop";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kUnreachable);
+    what = e.what();
+  }
+  EXPECT_NE(what.find("3 half twists (1.5 twists) do not end on the somersault axis with this "
+                      "technique's own stop action"),
+            std::string::npos)
+      << what;
+  const size_t at_l = what.find("At l = "), at_best = what.find("at best ");
+  ASSERT_NE(at_l, std::string::npos) << what;
+  ASSERT_NE(at_best, std::string::npos) << what;
+  const double l = std::stod(what.substr(at_l + 7));
+  const double reported = std::stod(what.substr(at_best + 8)) * kPi / 180;
+  const KickEstimate k = EstimateKick(OneArm(), t);
+  const double T_t = k.period / l;
+  double nearest_half = INFINITY;
+  constexpr int kGrid = 400;
+  for (int i = 0; i <= kGrid; ++i) {
+    Timings tm;
+    tm.tau2 = 0.25;
+    tm.tau4 = 0.4;
+    tm.tau3 = 2 * T_t * i / kGrid;
+    const SimulationResult r = Simulate(BuildDive(OneArm(), t, l, tm, "scan"));
+    nearest_half =
+        std::min(nearest_half, std::acos(std::clamp(-r.L_B.normalized().y(), -1.0, 1.0)));
+  }
+  EXPECT_GT(reported, k.tilt) << what;  // 7.0 deg against a tilt of 6.2 deg
+  // the grid steps 5 ms, where L_B moves ~3 deg per ms near the axis: 0.5 deg
+  EXPECT_NEAR(reported, nearest_half, 0.01) << what;
+  EXPECT_LE(reported, nearest_half + 1e-4) << what;  // the designer's search refines the grid
+}
+
 // A scan of backward somersaults every half twist, in a piked shape: each whole-twist row is a
 // backward design for its flight (the same solve), the odd half twists with the mirrored stop
 // are infeasible rows whose limit is the designer's refusal, and the piked curve of 0 twists is

@@ -944,7 +944,8 @@ MinimumFlight FindMinimumFlightHalfTwists(const BodyModel& body, const Technique
 namespace {
 
 // Throws kUnreachable for a target with an odd number of half twists, with the angle by which
-// the move back misses the axis at the l the kick model gives for the target.
+// the move back (the mirror, or the technique's own stop action at its own length) misses the
+// axis at the l the kick model gives for the target.
 [[noreturn]] void RefuseHalfTwists(const BodyModel& body, const Technique& technique,
                                    const Target& target, double I_yy,
                                    const DesignOptions& options) {
@@ -968,6 +969,19 @@ namespace {
       miss.tau3 <= 1e-9 ? fmt::format(", the shortest stage 3: each move alone twists {:.3f} turns",
                                       miss.move_twists)
                         : "";
+  if (technique.HasOwnStop())
+    throw DesignError(
+        DesignError::Kind::kUnreachable,
+        fmt::format("{} half twist{} ({} twists) do not end on the somersault axis with this "
+                    "technique's own stop action: no stage-3 and stop-action timing (tau3, tau4) "
+                    "brings L_B back. At l = {:.2f} kg m^2/s, with the stop action at its own "
+                    "length, L_B ends at best {} from the axis (tau3 = {:.3f} s{}); the start "
+                    "action tilts it by {} (kick model). A stop action ending in a left-right "
+                    "symmetric shape turns L_B back by about the start's rotation reversed, "
+                    "which after an odd number of half twists doubles the tilt "
+                    "(docs/design.md, \"Dive codes and direction\")",
+                    half, half == 1 ? "" : "s", n, l, Deg(miss.angle), miss.tau3, at_zero,
+                    Deg(k.tilt)));
   throw DesignError(
       DesignError::Kind::kUnreachable,
       fmt::format("{} half twist{} ({} twists) cannot end on the somersault axis with this "
@@ -1052,8 +1066,17 @@ Design DesignDive(const BodyModel& body, const Technique& technique, const Targe
     const auto sol = SolveMomentum(body, technique, target, I_yy, l0, options);
     if (!sol || sol->pure_somersault < -kZeroTime) {
       // the core alone makes more than m somersaults at the l the flight time asks for
-      const MinimumFlight mf =
-          MinimumFlightHalfTwists(body, technique, m, half, options, direction);
+      std::optional<MinimumFlight> shortest;
+      try {
+        shortest = MinimumFlightHalfTwists(body, technique, m, half, options, direction);
+      } catch (const DesignError& e) {
+        // an odd number of half twists that no timing returns: refused with the nearest
+        // approach, in degrees
+        if (e.kind() == Kind::kNoConvergence && target.plus_half_twist)
+          RefuseHalfTwists(body, technique, target, I_yy, options);
+        throw;
+      }
+      const MinimumFlight& mf = *shortest;
       if (mf.flight_time > T && mf.limit != MinimumFlight::Limit::kSolverLimit)
         throw DesignError(
             Kind::kFlightTooShort,
