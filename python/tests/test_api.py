@@ -295,6 +295,12 @@ def test_design_by_a_fig_code_places_its_twist_as_the_command_line():
     text = designed_file("--body", "human", "--code", "5136D", "--flight-time", "1.7",
                          "--name", "5136D")
     assert salto.expand(d.dive) == without_comments(text)
+    # a tucked code whose stop action cannot return L_B: refused with the nearest approach, as
+    # the command line (not "did not converge")
+    with pytest.raises(salto.DesignError, match=r"rad off the somersault axis") as info:
+        salto.design("human", code="5134C", flight_time=1.45)
+    assert info.value.kind == "unreachable"
+    assert "the tucked technique's stop action does not bring L_B back" in str(info.value)
 
 
 def test_design_rejects_bad_requests():
