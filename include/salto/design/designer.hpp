@@ -6,8 +6,8 @@
 //
 // The designer is an application of the simulator: the kick model and the master formula
 // (Corollaries of sections 3 and 4) give the starting guess, salto::Simulate gives the exact
-// end state, and a shooting method (Gauss-Newton on the stage-3 duration, a bracketed secant on
-// l) makes it exact. docs/design.md explains the method, its conditions and its limits.
+// end state, and a shooting method (MINPACK's Levenberg-Marquardt and hybrid method on the
+// stage-3 and stage-4 durations, Boost.Math's TOMS 748 on l) makes it exact. docs/design.md explains the method, its conditions and its limits.
 #pragma once
 
 #include <numbers>
