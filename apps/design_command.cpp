@@ -300,22 +300,6 @@ CodeTarget TargetOfCode(const CodeArgs& a) {
   }
 }
 
-// Refuses (exit 2) a somersault shape that is not piked or tucked enough for the code: the
-// designer's refusal for a design of the code at its shortest useful flight.
-void CheckPosition(const CodeTarget& c, const BodyModel& body, const design::Technique& t) {
-  const design::KickEstimate k = design::EstimateKick(body, t);
-  if (k.somersault_inertia <= design::kPositionShare * k.twisting_shape_inertia) return;
-  throw BadInput(fmt::format(
-      "no such dive: {} ({}): the {} somersault needs a somersault shape that turns with at "
-      "most {:g} of the moment of the shape it twists in; this technique's somersault shape "
-      "has I_yy = {:.3f} kg m^2, {:.2f} of the twisting shape's {:.3f} kg m^2 (the human preset "
-      "pikes and tucks at the hips: --body human, or hold the hips with --move)",
-      c.code.text, c.code.Describe(),
-      c.position == design::BodyPosition::kPike ? "piked" : "tucked", design::kPositionShare,
-      k.somersault_inertia, k.somersault_inertia / k.twisting_shape_inertia,
-      k.twisting_shape_inertia));
-}
-
 int RunDesign(const DesignArgs& a) {
   const bool by_code = !a.code.empty();
   if (by_code && (!std::isnan(a.somersaults) || a.twists != -1))
@@ -507,9 +491,9 @@ int RunScan(const ScanArgs& a) {
   const std::optional<CodeTarget> coded = ScanCode(a, &o);
   const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
   const Resolved r = Resolve(a.body, position);
-  if (position != design::BodyPosition::kStraight) {
+  if (coded) {
     try {
-      CheckPosition(*coded, *r.body, r.technique);
+      design::CheckCodePosition(*coded, *r.body, r.technique);
     } catch (const design::DesignError& e) {
       return Report(e);
     }

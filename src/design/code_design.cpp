@@ -46,23 +46,6 @@ double SplitForSomersault(const CodeRequest& c, const Design& d) {
   return std::clamp((k - 1 + (window - phase) / 2) / pure, 0.0, 1.0);
 }
 
-// Throws kUnreachable when the technique's somersault shape is not piked or tucked enough for
-// the code, with both moments.
-void CheckPosition(const CodeRequest& c, const BodyModel& body, const Technique& t) {
-  const KickEstimate k = EstimateKick(body, t);
-  const double share = k.somersault_inertia / k.twisting_shape_inertia;
-  if (share <= kPositionShare) return;
-  throw DesignError(
-      DesignError::Kind::kUnreachable,
-      fmt::format("{}: the {} somersault needs a somersault shape that turns with at most {:g} "
-                  "of the moment of the shape it twists in; this technique's somersault shape "
-                  "has I_yy = {:.3f} kg m^2, {:.2f} of the twisting shape's {:.3f} kg m^2 (the "
-                  "human preset pikes and tucks at the hips: --body human, or hold the hips "
-                  "with --move)",
-                  What(c.code), ShapeName(c.position), kPositionShare, k.somersault_inertia, share,
-                  k.twisting_shape_inertia));
-}
-
 // A piked or tucked technique whose stop action cannot bring L_B back onto the axis at any
 // (tau3, tau4) (the tuck's legs swing far forward: the body is strongly front-back asymmetric)
 // leaves the momentum solve without a root. For a code that asks for the position this is no
@@ -88,6 +71,22 @@ void RefuseUnreturnedPosition(const CodeRequest& c, const BodyModel& body, const
 }
 
 }  // namespace
+
+void CheckCodePosition(const CodeRequest& c, const BodyModel& body, const Technique& t) {
+  if (c.position == BodyPosition::kStraight) return;
+  const KickEstimate k = EstimateKick(body, t);
+  const double share = k.somersault_inertia / k.twisting_shape_inertia;
+  if (share <= kPositionShare) return;
+  throw DesignError(
+      DesignError::Kind::kUnreachable,
+      fmt::format("{}: the {} somersault needs a somersault shape that turns with at most {:g} "
+                  "of the moment of the shape it twists in; this technique's somersault shape "
+                  "has I_yy = {:.3f} kg m^2, {:.2f} of the twisting shape's {:.3f} kg m^2 (the "
+                  "human preset pikes and tucks at the hips: --body human, or hold the hips "
+                  "with --move)",
+                  What(c.code), ShapeName(c.position), kPositionShare, k.somersault_inertia, share,
+                  k.twisting_shape_inertia));
+}
 
 CodeRequest RequestOfCode(const DiveCode& d, double flight_time) {
   CodeRequest c;
@@ -128,7 +127,7 @@ Design DesignCodeDive(const BodyModel& body, const Technique& technique, const C
                                   What(request.code), Ordinal(request.twisting_somersault)));
   const Target& target = request.target;
   if (request.position != BodyPosition::kStraight) {
-    CheckPosition(request, body, technique);
+    CheckCodePosition(request, body, technique);
     // piked or tucked before and after the twist, unless the code or the split place it
     if (!split_given && request.twisting_somersault == 0) options.split = 0.5;
   }

@@ -33,6 +33,12 @@ CodeRequest RequestOfCode(const DiveCode& code, double flight_time);
 /// layout with one arm overhead 1.05).
 inline constexpr double kPositionShare = 0.8;
 
+/// Throws DesignError kUnreachable when the technique's somersault shape is not piked or tucked
+/// enough for a piked or tucked code (its I_yy above kPositionShare of the twisting shape's),
+/// with both moments; returns for other codes and shapes that are.
+void CheckCodePosition(const CodeRequest& request, const BodyModel& body,
+                       const Technique& technique);
+
 /// Designs the code's dive with `technique` (whose somersault shape should be the code's
 /// position: HumanTechniqueIn for the human preset). `options.split` is used as given when
 /// `split_given`; otherwise a FIG code's twisting somersault sets it (the twisting phase at
