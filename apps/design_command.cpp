@@ -13,9 +13,11 @@
 
 #include "command.hpp"
 #include "progress.hpp"
+#include "salto/design/code_design.hpp"
 #include "salto/design/designer.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/scan.hpp"
+#include "salto/design/technique_search.hpp"
 #include "salto/io/dive_file.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
@@ -47,6 +49,7 @@ struct BodyArgs {
   std::string profile = ProfileName(design::Technique{}.profile);
   std::string return_timing = design::ReturnTimingName(design::DesignOptions{}.return_timing);
   double split = design::DesignOptions{}.split;
+  bool no_joint_ranges = false;  // design outside the ranges of motion too
 };
 
 void AddBodyOptions(CLI::App* app, BodyArgs* a, bool body_required) {
@@ -75,6 +78,9 @@ void AddBodyOptions(CLI::App* app, BodyArgs* a, bool body_required) {
   app->add_option("--return", a->return_timing,
                   "timing of the move back: auto, mirror (tau4 = tau2) or adjust (tau4 solved)")
       ->check(CLI::IsMember(ReturnTimingNameList()));
+  app->add_flag("--no-joint-ranges", a->no_joint_ranges,
+                "design even when the technique leaves a coordinate's range of motion (by "
+                "default such a technique exits 2 with the angle and the range)");
   app->add_option(
       "--split", a->split,
       fmt::format("share of the pure somersault done before the twist, 0..1 (default {:g})",
@@ -163,6 +169,16 @@ std::string DescribeTechnique(const design::Technique& t) {
   return text;
 }
 
+// The body and the technique, for the report and the file's comment.
+std::string DescribeResolved(const BodyArgs& a, design::BodyPosition position,
+                             const design::Technique& t) {
+  const char* shape = position == design::BodyPosition::kPike   ? ", piked"
+                      : position == design::BodyPosition::kTuck ? ", tucked"
+                                                                : "";
+  return fmt::format("{}{}; move {} in {} s ({})", a.body, shape, DescribeTechnique(t), a.move_time,
+                     a.profile);
+}
+
 // position: the somersault shape a dive code asks for; the human preset's technique holds it
 Resolved Resolve(const BodyArgs& a,
                  design::BodyPosition position = design::BodyPosition::kStraight) {
@@ -205,18 +221,22 @@ Resolved Resolve(const BodyArgs& a,
   r.technique.contact_tilt = a.contact_tilt * kRadiansPerDegree;
   std::string why;
   if (!r.technique.IsValid(*r.body, &why)) throw BadInput("--move: " + why);
-  const char* shape = position == design::BodyPosition::kPike   ? ", piked"
-                      : position == design::BodyPosition::kTuck ? ", tucked"
-                                                                : "";
-  r.description = fmt::format("{}{}; move {} in {} s ({})", a.body, shape,
-                              DescribeTechnique(r.technique), a.move_time, a.profile);
+  r.description = DescribeResolved(a, position, r.technique);
   return r;
+}
+
+// The human preset with its own technique (no --move, --start, --stop, --contact-tilt): the
+// designer may search among the techniques its coordinates allow.
+bool Searchable(const BodyArgs& a) {
+  return a.body == "human" && a.moves.empty() && a.start.empty() && a.stop.empty() &&
+         a.contact_tilt == 0;
 }
 
 design::DesignOptions OptionsOf(const BodyArgs& a) {
   design::DesignOptions o;
   o.split = a.split;
   o.return_timing = design::ReturnTimingNamed(a.return_timing).value();  // checked by --return
+  o.within_ranges = !a.no_joint_ranges;
   return o;
 }
 
@@ -240,15 +260,7 @@ struct DesignArgs {
   bool split_given = false;
 };
 
-// What a dive code asks of the designer: the target, and for a FIG code that twists in one of
-// several somersaults, which one (1-based; 0 when the code leaves the placement open).
-struct CodeTarget {
-  design::DiveCode code;
-  design::Target target;
-  int twisting_somersault = 0;
-  int somersault_digits = 0;
-  design::BodyPosition position = design::BodyPosition::kStraight;
-};
+using CodeTarget = design::CodeRequest;
 
 std::string Ordinal(int k) {
   const char* suffix = k % 10 == 1 && k % 100 != 11   ? "st"
@@ -270,115 +282,21 @@ CodeTarget TargetOfCode(const CodeArgs& a) {
   design::DiveCodeOptions options;
   if (a.direction == "forward") options.fig_direction = design::Direction::kForward;
   if (a.direction == "back") options.fig_direction = design::Direction::kBack;
-  CodeTarget c;
+  design::DiveCode d;
   try {
-    c.code = design::ParseDiveCode(a.code, options);
+    d = design::ParseDiveCode(a.code, options);
   } catch (const design::DiveCodeError& e) {
     throw BadInput(e.what());
   }
-  const design::DiveCode& d = c.code;
-  const std::string what = fmt::format("{} ({})", d.text, d.Describe());
   if (d.notation == design::Notation::kWorldAquatics && !a.direction.empty())
     throw BadInput(
         fmt::format("--direction: {} is a World Aquatics dive number, which names its "
                     "direction ({}); --direction is for FIG codes",
                     d.text, design::DirectionName(d.direction)));
-  if (d.position == design::Position::kPike) c.position = design::BodyPosition::kPike;
-  if (d.position == design::Position::kTuck) c.position = design::BodyPosition::kTuck;
-  int twisting = 0, twisting_count = 0;
-  std::string per_somersault;
-  for (size_t i = 0; i < d.half_twists_per_somersault.size(); ++i) {
-    const int h = d.half_twists_per_somersault[i];
-    per_somersault += fmt::format("{}{:g}", i == 0 ? "" : " + ", h / 2.0);
-    if (h > 0) twisting = static_cast<int>(i) + 1, ++twisting_count;
-  }
-  if (twisting_count > 1)
-    throw BadInput(
-        fmt::format("{}: twists in {} somersaults ({} twists): the designer twists in one phase "
-                    "(the move, stage 3 and the move back), so a code that twists in more than "
-                    "one somersault is not designable yet",
-                    what, twisting_count, per_somersault));
-  c.somersault_digits = static_cast<int>(d.half_twists_per_somersault.size());
-  if (c.somersault_digits >= 2) c.twisting_somersault = twisting;
-  if (c.twisting_somersault > 0 && a.split_given)
-    throw BadInput(
-        fmt::format("--split: {} places the twist in the {} somersault, which sets the "
-                    "split; leave out --split",
-                    what, Ordinal(c.twisting_somersault)));
-  c.target.somersaults = d.somersaults();
-  c.target.twists = d.half_twists / 2;
-  c.target.plus_half_twist = d.half_twists % 2 == 1;
-  c.target.flight_time = a.flight_time;
-  c.target.direction = d.SomersaultSign() < 0 ? design::SomersaultDirection::kBackward
-                                              : design::SomersaultDirection::kForward;
-  return c;
-}
-
-// The split that puts the twisting phase (stages 2-4) inside somersault k of a FIG code: at
-// take-off for the first, at the end for the last, centred in between. Throws BadInput when the
-// phase is longer than that somersault. `d` is a design with split 0 (the split changes neither l
-// nor the stage 2-4 timings).
-double SplitForSomersault(const CodeTarget& c, const design::Design& d) {
-  const double m = c.target.somersaults;
-  // turns of pure somersault (stages 1 and 5, at the rate l / I_yy)
-  const double pure =
-      d.l * (d.timings.tau1 + d.timings.tau5) / d.kick.somersault_inertia / (2 * std::numbers::pi);
-  const double phase = m - pure;  // turns during stages 2-4
-  const int k = c.twisting_somersault;
-  const double window = std::min<double>(k, m) - (k - 1);
-  if (phase > window)
-    throw BadInput(fmt::format(
-        "no such dive: {}: the twist of the {} somersault does not fit in it: the twisting phase "
-        "(the move, stage 3 and the move back) takes {:.3f} somersaults at l = {:.3f} kg m^2/s",
-        c.code.text, Ordinal(k), phase, d.l));
-  if (k == 1 || pure <= 0) return 0;
-  if (k == c.somersault_digits) return 1;
-  return std::clamp((k - 1 + (window - phase) / 2) / pure, 0.0, 1.0);
-}
-
-// A piked or tucked code needs a somersault shape that turns with well under the moment of the
-// straight shape it twists in: at most this share of the twisting shape's I_yy. The human's
-// pike holds 0.62 of it, its tuck 0.53; a layout with one arm overhead 1.05.
-constexpr double kPositionShare = 0.8;
-
-// Throws BadInput (exit 2) when the technique's somersault shape is not piked or tucked enough
-// for the code, with both moments.
-void CheckPosition(const CodeTarget& c, const BodyModel& body, const design::Technique& t) {
-  const design::KickEstimate k = design::EstimateKick(body, t);
-  const double share = k.somersault_inertia / k.twisting_shape_inertia;
-  if (share <= kPositionShare) return;
-  const char* shape = c.position == design::BodyPosition::kPike ? "piked" : "tucked";
-  throw BadInput(fmt::format(
-      "no such dive: {} ({}): the {} somersault needs a somersault shape that turns with at "
-      "most {:g} of the moment of the shape it twists in; this technique's somersault shape "
-      "has I_yy = {:.3f} kg m^2, {:.2f} of the twisting shape's {:.3f} kg m^2 (the human preset "
-      "pikes and tucks at the hips: --body human, or hold the hips with --move)",
-      c.code.text, c.code.Describe(), shape, kPositionShare, k.somersault_inertia, share,
-      k.twisting_shape_inertia));
-}
-
-// A piked or tucked technique whose stop action cannot bring L_B back onto the axis at any
-// (tau3, tau4) (the tuck's legs swing far forward: the body is strongly front-back asymmetric)
-// leaves the momentum solve without a root. For a code that asks for the position this is no
-// such dive with the technique: exit 2 with the nearest approach at the momentum of a pure
-// somersault in the flight. Returns when the core does converge there (the failure is
-// elsewhere).
-void RefuseUnreturnedPosition(const CodeTarget& c, const BodyModel& body,
-                              const design::Technique& t, const design::Target& target,
-                              const design::DesignOptions& options) {
-  const design::KickEstimate k = design::EstimateKick(body, t);
-  const double l =
-      2 * std::numbers::pi * target.somersaults * k.somersault_inertia / target.flight_time;
   try {
-    design::SolveTwistCoreHalfTwists(body, t, target.half_twists(), l, options, target.direction);
+    return design::RequestOfCode(d, a.flight_time);
   } catch (const design::DesignError& e) {
-    if (e.kind() != design::DesignError::Kind::kNoConvergence) return;
-    throw BadInput(fmt::format(
-        "no such dive: {} ({}): the {} technique's stop action does not bring L_B back onto the "
-        "somersault axis: {}; the adjusted length of the stop action (tau4) is its only "
-        "freedom",
-        c.code.text, c.code.Describe(),
-        c.position == design::BodyPosition::kPike ? "piked" : "tucked", e.what()));
+    throw BadInput(design::Describe(e));
   }
 }
 
@@ -403,31 +321,46 @@ int RunDesign(const DesignArgs& a) {
   const design::Target target =
       coded ? coded->target : design::Target{a.somersaults, a.twists, a.flight_time};
   const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
-  const Resolved r = Resolve(a.body, position);
+  Resolved r = Resolve(a.body, position);
   design::DesignOptions options = OptionsOf(a.body);
-  if (position != design::BodyPosition::kStraight) {
-    try {
-      CheckPosition(*coded, *r.body, r.technique);
-    } catch (const design::DesignError& e) {
-      return Report(e);
-    }
-    // piked or tucked before and after the twist, unless the code or --split place it
-    if (!a.split_given && coded->twisting_somersault == 0) options.split = 0.5;
-  }
+  if (coded && coded->twisting_somersault > 0 && a.split_given)
+    throw BadInput(fmt::format(
+        "--split: {} ({}) places the twist in the {} somersault, which sets the split; leave "
+        "out --split",
+        coded->code.text, coded->code.Describe(), Ordinal(coded->twisting_somersault)));
   std::optional<design::Design> designed;
+  double split = options.split;
+  auto design_one = [&](const design::Technique& t) {
+    return coded ? design::DesignCodeDive(*r.body, t, *coded, options, a.split_given, &split)
+                 : design::DesignDive(*r.body, t, target, options);
+  };
+  // the preset's technique, or the first of the body's others that lands
+  std::string search;
   try {
-    designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
-    if (coded && coded->twisting_somersault > 0 && target.twists > 0) {
-      options.split = SplitForSomersault(*coded, *designed);
-      if (options.split != 0)
-        designed.emplace(design::DesignDive(*r.body, r.technique, target, options));
+    if (Searchable(a.body)) {
+      std::vector<design::TechniqueCandidate> candidates =
+          design::CandidateTechniques(*r.body, position, a.body.move_time);
+      for (design::TechniqueCandidate& c : candidates) c.technique.profile = r.technique.profile;
+      design::SearchResult found = design::SearchTechniques(candidates, design_one);
+      designed = std::move(found.design);
+      const design::TechniqueCandidate& chosen = candidates[found.chosen];
+      r.technique = chosen.technique;
+      r.description = DescribeResolved(a.body, position, r.technique);
+      // said only when the preset's own technique did not land
+      if (found.chosen > 0) {
+        std::string refused;
+        for (const std::string& why : found.refused) refused += "; " + why;
+        search = fmt::format(
+            "{}, the {} of the {} techniques the body's coordinates allow, tried in order{}",
+            chosen.name, Ordinal(found.chosen + 1), candidates.size(), refused);
+      }
+    } else {
+      designed.emplace(design_one(r.technique));
     }
   } catch (const design::DesignError& e) {
-    if (e.kind() == design::DesignError::Kind::kNoConvergence &&
-        position != design::BodyPosition::kStraight)
-      RefuseUnreturnedPosition(*coded, *r.body, r.technique, target, options);
     return Report(e);
   }
+  options.split = split;
   design::Design& d = *designed;
   const bool backward = target.direction == design::SomersaultDirection::kBackward;
   const double m = target.somersaults;
@@ -458,6 +391,7 @@ int RunDesign(const DesignArgs& a) {
   if (a.body.profile != "cosine") command += " --profile " + a.body.profile;
   if (a.body.return_timing != "auto") command += " --return " + a.body.return_timing;
   if (a.body.split != 0) command += fmt::format(" --split {}", a.body.split);
+  if (a.body.no_joint_ranges) command += " --no-joint-ranges";
   // for a code: what it means, and where the twist was placed
   std::string placed;
   if (coded && coded->twisting_somersault > 0 && n > 0)
@@ -467,14 +401,15 @@ int RunDesign(const DesignArgs& a) {
       coded ? fmt::format("# {}: {}{}.\n", coded->code.text, coded->code.Describe(),
                           placed.empty() ? "" : "; " + placed)
             : "";
+  const std::string technique_line = search.empty() ? "" : "# Technique: " + search + ".\n";
   const std::string header = fmt::format(
       "# Designed by `{}` (docs/design.md):\n"
-      "{}"
+      "{}{}"
       "# {} somersaults{} with {} twist{} in {} s of flight; {}.\n"
       "# l = {:.9f} kg m^2/s{}; {}{}.\n"
       "# Checked with salto simulate: {}.\n",
-      command, code_line, m, backward ? " backward" : "", n, n == 1 ? "" : "s", a.flight_time,
-      r.description, d.l, backward ? " (L_B(0) = (0, -l, 0))" : "", stages,
+      command, code_line, technique_line, m, backward ? " backward" : "", n, n == 1 ? "" : "s",
+      a.flight_time, r.description, d.l, backward ? " (L_B(0) = (0, -l, 0))" : "", stages,
       d.return_adjusted ? " (tau4 adjusted)" : "", check);
   // a body file is named as seen from the written file's folder
   namespace fs = std::filesystem;
@@ -487,6 +422,7 @@ int RunDesign(const DesignArgs& a) {
   if (coded)
     std::cout << fmt::format("code               {}: {}{}\n", coded->code.text,
                              coded->code.Describe(), placed.empty() ? "" : "; " + placed);
+  if (!search.empty()) std::cout << "technique          " << search << "\n";
   std::cout << fmt::format(
       "designed dive: {} somersaults{}, {} twist{}, flight {} s\n"
       "  body and move      {}\n"
@@ -526,8 +462,8 @@ struct ScanArgs {
   bool no_progress = false;
 };
 
-// --code for the scan: the code's somersaults, with rows up to its twists at least. The scan draws
-// forward dives with whole twists; other codes are refused with what salto design says of them.
+// --code for the scan: the code's somersaults, direction and somersault shape, with rows up to
+// its twists at least (every half twist for a code with an odd number of them).
 std::optional<CodeTarget> ScanCode(const ScanArgs& a, design::ScanOptions* o) {
   if (a.code.empty()) {
     if (!a.direction.empty())
@@ -536,40 +472,32 @@ std::optional<CodeTarget> ScanCode(const ScanArgs& a, design::ScanOptions* o) {
   }
   if (a.somersaults_given) throw BadInput("--code gives the somersaults: leave out --somersaults");
   CodeTarget c = TargetOfCode({a.code, a.direction, false, o->flight_max});
-  const design::DiveCode& d = c.code;
-  if (c.position != design::BodyPosition::kStraight)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws the straight technique; design the {} dive with salto design "
-        "--body human --code {} --flight-time T",
-        d.text, d.Describe(), c.position == design::BodyPosition::kPike ? "piked" : "tucked",
-        d.text));
-  if (c.target.plus_half_twist)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws whole twists, and a dive with an odd number of half twists is "
-        "not designable yet (salto design --code {} says by how much its return misses the axis)",
-        d.text, d.Describe(), d.text));
-  if (c.target.direction == design::SomersaultDirection::kBackward)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan draws forward somersaults; design the backward dive with salto design "
-        "--code {} --flight-time T",
-        d.text, d.Describe(), d.text));
-  if (c.twisting_somersault > 0)
-    throw BadInput(fmt::format(
-        "{} ({}): the scan places the twist at take-off; design the dive with its twist in the {} "
-        "somersault with salto design --code {} --flight-time T",
-        d.text, d.Describe(), Ordinal(c.twisting_somersault), d.text));
   o->somersaults = c.target.somersaults;
-  if (o->max_twists < c.target.twists)
-    throw BadInput(fmt::format("--max-twists {}: {} has {} twists; give at least that",
-                               o->max_twists, d.text, c.target.twists));
+  o->direction = c.target.direction;
+  o->half_twists = c.target.plus_half_twist;
+  const double twists = c.target.half_twists() / 2.0;
+  if (o->max_twists < twists)
+    throw BadInput(fmt::format("--max-twists {}: {} has {:g} twists; give at least {}",
+                               o->max_twists, c.code.text, twists,
+                               static_cast<int>(std::ceil(twists))));
   return c;
 }
 
+std::string HalfTurns(int h) { return fmt::format("{:g}", h / 2.0); }
+
 int RunScan(const ScanArgs& a) {
-  const Resolved r = Resolve(a.body);
   design::ScanOptions o = a.scan;
   o.design = OptionsOf(a.body);
   const std::optional<CodeTarget> coded = ScanCode(a, &o);
+  const design::BodyPosition position = coded ? coded->position : design::BodyPosition::kStraight;
+  const Resolved r = Resolve(a.body, position);
+  if (coded) {
+    try {
+      design::CheckCodePosition(*coded, *r.body, r.technique);
+    } catch (const design::DesignError& e) {
+      return Report(e);
+    }
+  }
   std::string why;
   if (!o.IsValid(&why)) throw BadInput(why);
   std::optional<design::ScanResult> scanned;
@@ -585,32 +513,34 @@ int RunScan(const ScanArgs& a) {
     WriteWhole(a.csv, csv);
   else
     std::cout << csv;
+  const bool backward = o.direction == design::SomersaultDirection::kBackward;
   std::string report = fmt::format(
-      "# {} somersaults, {}; flights of {} to {} s\n"
+      "# {} somersaults{}, {}; flights of {} to {} s\n"
       "# twists  min somersaults  l_max kg m^2/s  min flight s  l for the range kg m^2/s\n"
       "#         (kick limit)     (end of curve)\n",
-      o.somersaults, r.description, o.flight_min, o.flight_max);
+      o.somersaults, backward ? " backward" : "", r.description, o.flight_min, o.flight_max);
   for (const design::TwistLimit& lim : s.limits) {
     std::string range = lim.fits_range ? fmt::format("{:.3f} .. {:.3f}", lim.l_low, lim.l_high)
                                        : "none: " + lim.reason;
     using Limit = design::MinimumFlight::Limit;
-    if (lim.twists > 0 && lim.reachable && lim.limit != Limit::kPureTwisting)
+    if (lim.half_twists > 0 && lim.reachable && lim.limit != Limit::kPureTwisting)
       range += lim.limit == Limit::kTwistsStopFitting
                    ? " (the curve ends where the twists stop fitting, tau3 = 0)"
                    : " (the curve ends where the timing solve stops converging)";
     report += fmt::format(
-        "# {:6d}  {:15.3f}  {:>14}  {:>12}  {}\n", lim.twists, lim.min_somersaults,
+        "# {:>6}  {:15.3f}  {:>14}  {:>12}  {}\n", HalfTurns(lim.half_twists), lim.min_somersaults,
         std::isfinite(lim.l_max) ? fmt::format("{:.3f}", lim.l_max) : "-",
         std::isfinite(lim.min_flight_time) ? fmt::format("{:.3f}", lim.min_flight_time) : "-",
         range);
   }
-  report += s.max_feasible_twists >= 0
-                ? fmt::format("# largest feasible number of twists: {}\n", s.max_feasible_twists)
+  report += s.max_feasible_half_twists >= 0
+                ? fmt::format("# largest feasible number of twists: {}\n",
+                              HalfTurns(s.max_feasible_half_twists))
                 : "# largest feasible number of twists: none\n";
   if (coded) {
-    const int n = coded->target.twists;
+    const int h = coded->target.half_twists();
     const auto lim = std::find_if(s.limits.begin(), s.limits.end(),
-                                  [n](const design::TwistLimit& t) { return t.twists == n; });
+                                  [h](const design::TwistLimit& t) { return t.half_twists == h; });
     std::string verdict = "not reached on this l grid";
     if (lim != s.limits.end() && lim->reachable && std::isfinite(lim->min_flight_time))
       verdict = fmt::format("needs at least {:.3f} s of flight (at l = {:.3f} kg m^2/s)",
@@ -620,6 +550,12 @@ int RunScan(const ScanArgs& a) {
                              o.flight_min, o.flight_max, lim->l_low, lim->l_high);
     else if (lim != s.limits.end())
       verdict += fmt::format("; none in {} to {} s: {}", o.flight_min, o.flight_max, lim->reason);
+    // the curve depends on tau1 + tau5 only, not on where the twist lies
+    if (coded->twisting_somersault > 0 && h > 0)
+      verdict += fmt::format(
+          "; the twist in the {} somersault does not change the curve (only tau1 + tau5 "
+          "counts); salto design checks that the twisting phase fits in it",
+          Ordinal(coded->twisting_somersault));
     report += fmt::format("# {}: {}: {}\n", coded->code.text, coded->code.Describe(), verdict);
   }
   std::cout << report;
@@ -664,10 +600,14 @@ void RegisterScan(CLI::App& app, std::vector<Command>* commands) {
                       fmt::format("m, somersaults (default {:g})", args->scan.somersaults));
   cmd->add_option("--max-twists", args->scan.max_twists,
                   fmt::format("N: rows for n = 0..N (default {})", args->scan.max_twists));
+  cmd->add_flag("--half-twists", args->scan.half_twists,
+                "rows every half twist (0, 0.5, ..., N); odd ones need a technique with its own "
+                "--stop");
   cmd->add_option("--code", args->code,
                   "a World Aquatics dive number or FIG code instead of --somersaults: its "
-                  "somersaults, and a line saying what flight its twists need "
-                  "(docs/dive-codes.md)");
+                  "somersaults, direction and position (piked and tucked on --body human), rows "
+                  "every half twist for an odd number of them, and a line saying what flight "
+                  "its twists need (docs/dive-codes.md)");
   cmd->add_option("--direction", args->direction, "forward or back: the direction of a FIG --code")
       ->check(CLI::IsMember({"forward", "back"}));
   cmd->add_option("--l-min", args->scan.l_min,

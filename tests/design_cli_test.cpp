@@ -240,6 +240,40 @@ TEST(DesignCli, ActionsAndAContactTiltFromTheCommandLine) {
   std::filesystem::remove_all(dir);
 }
 
+// A technique outside a coordinate's range of motion (docs/optimise.md, "Joint ranges") exits 2
+// with the angle and the range in degrees and writes nothing, in design and in scan;
+// --no-joint-ranges designs it, and the file's header repeats the flag.
+TEST(DesignCli, JointRangesRefuseWithTheAngleAndTheRange) {
+  const auto dir = TempDir();
+  const std::string out = (dir / "past.yaml").string();
+  const std::string args =
+      " --body human --code 5132D --flight-time 1.7 --move right_shoulder_abduction:180:-30 "
+      "--move left_shoulder_abduction:180:180 --out " +
+      out;
+  const auto refused = RunCommand(Salto("design" + args));
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("right_shoulder_abduction -30 deg (the twisting shape) is outside "
+                             "the range of motion [-20, 180] deg"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto hip =
+      RunCommand(Salto("scan --body human --move right_shoulder_abduction:180:0 --move "
+                       "left_hip_abduction:0:50 --l-min 80 --l-max 80"));
+  EXPECT_EQ(hip.status, 2) << hip.err;
+  EXPECT_NE(hip.err.find("left_hip_abduction 50 deg (the twisting shape) is outside the range of "
+                         "motion [-20, 45] deg"),
+            std::string::npos)
+      << hip.err;
+  EXPECT_EQ(hip.out, "");
+  const auto allowed = RunCommand(Salto("design -q --no-joint-ranges" + args));
+  ASSERT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_NE(ReadFile(out).find("--move left_shoulder_abduction:180:180 --no-joint-ranges`"),
+            std::string::npos);
+  // the dive lands: 1.5 somersaults and 1 twist with the arm 30 deg across the body
+  ExpectLands(SimulateJson(out, dir), 1.5, 1);
+}
+
 TEST(DesignCli, ScanWritesTheFigureAndTheLargestNumberOfTwists) {
   const auto dir = TempDir();
   const std::string csv = (dir / "scan.csv").string();
@@ -315,6 +349,40 @@ std::string HeaderCommand(const std::string& file) {
   const std::string text = ReadFile(file);
   const size_t a = text.find("`salto "), b = text.find('`', a + 1);
   return a == std::string::npos || b == std::string::npos ? "" : text.substr(a + 7, b - a - 7);
+}
+
+// The human preset's arm action cannot twist 3 times in 1.5 somersaults in 1.7 s (it needs
+// 15.5 s): the designer searches on and designs 5136D with the second technique of its list,
+// says which and why, and the header's command (no --move) makes the same file again.
+TEST(DesignCli, TheSearchChoosesTheFirstTechniqueThatLands) {
+  const auto dir = TempDir();
+  const std::string out = (dir / "5136D.yaml").string();
+  const auto r =
+      RunCommand(Salto("design --body human --code 5136D --flight-time 1.7 --out " + out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("technique          arms from a T, the right one across the hips, the "
+                       "2nd of the 3 techniques the body's coordinates allow, tried in order; "
+                       "the right arm down from overhead: no such dive: 3 twists with 1.5 "
+                       "somersaults need at least 15.542 s of flight"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("move right_shoulder_abduction 90 -> -20 deg, left_shoulder_abduction 90 "
+                       "-> 180 deg"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(ReadFile(out).find("\n# Technique: arms from a T"), std::string::npos);
+  ExpectLands(SimulateJson(out, dir), 1.5, 3);
+  const std::string again = (dir / "again.yaml").string();
+  ASSERT_EQ(RunCommand(Salto(HeaderCommand(out) + " -q --out " + again)).status, 0);
+  EXPECT_EQ(ReadFile(out), ReadFile(again));
+  // with the technique given (--move) there is no search: the preset's refusal stands
+  const auto given = RunCommand(
+      Salto("design --body human --code 5136D --flight-time 1.7 --move "
+            "right_shoulder_abduction:180:0 --move left_shoulder_abduction:180:180 --out " +
+            (dir / "never.yaml").string()));
+  EXPECT_EQ(given.status, 2) << given.err;
+  EXPECT_NE(given.err.find("need at least 15.542 s of flight"), std::string::npos) << given.err;
+  EXPECT_EQ(given.err.find("other techniques"), std::string::npos) << given.err;
 }
 
 TEST(DesignCli, ACodeAndTheExplicitOptionsDesignTheSameDive) {
@@ -479,18 +547,57 @@ TEST(DesignCli, ScanByCodeSaysWhatFlightTheTwistsNeed) {
   EXPECT_NE(fig.out.find("# 44/: "), std::string::npos) << fig.out;
 }
 
+// Every code the designer takes scans: piked and tucked on the human (its somersault shape),
+// backward, half twists (rows every half twist; odd ones refused with the designer's number
+// under the mirrored stop), and FIG codes that twist in a later somersault.
+TEST(DesignCli, ScanDrawsEveryCodeTheDesignerTakes) {
+  const std::string grid = " --l-min 100 --l-max 100 --max-twists 2 --body human";
+  // back 2.5 somersaults with 1.5 twists, piked: rows 0, 0.5, ..., 2; the 0-twist row is the
+  // pike's pure somersault, shorter than the layout's at the same l
+  const auto piked = RunCommand(Salto("scan --code 5253B" + grid));
+  ASSERT_EQ(piked.status, 0) << piked.err;
+  EXPECT_NE(piked.out.find("# 2.5 somersaults backward, human, piked;"), std::string::npos)
+      << piked.out;
+  EXPECT_NE(piked.out.find("\n1.5,100,nan,nan,nan,nan,0\n"), std::string::npos) << piked.out;
+  EXPECT_NE(piked.out.find("\n2,100,"), std::string::npos) << piked.out;
+  EXPECT_NE(piked.out.find("# 5253B: back 2½ somersaults with 1½ twists, pike: "),
+            std::string::npos)
+      << piked.out;
+  EXPECT_NE(piked.out.find("3 half twists (1.5 twists) cannot end on the somersault axis"),
+            std::string::npos);
+  const auto layout = RunCommand(Salto("scan --somersaults 2.5" + grid));
+  ASSERT_EQ(layout.status, 0) << layout.err;
+  double T_pike = 0, T_layout = 0;
+  ASSERT_EQ(std::sscanf(piked.out.c_str() + piked.out.find("\n0,100,"), "\n0,100,%lf", &T_pike), 1);
+  ASSERT_EQ(std::sscanf(layout.out.c_str() + layout.out.find("\n0,100,"), "\n0,100,%lf", &T_layout),
+            1);
+  EXPECT_LT(T_pike, 0.8 * T_layout);
+  // backward whole twists: a flight range found
+  const auto back = RunCommand(Salto("scan --code 5232D" + grid));
+  ASSERT_EQ(back.status, 0) << back.err;
+  EXPECT_NE(back.out.find("# 1.5 somersaults backward,"), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("# 5232D: back 1½ somersaults with 1 twist, free: needs at least "),
+            std::string::npos)
+      << back.out;
+  // a FIG double with its twist in the second somersault
+  const auto fig = RunCommand(Salto(
+      "scan --code 802/ --direction forward --l-min 100 --l-max 100 --max-twists 1 --body human"));
+  ASSERT_EQ(fig.status, 0) << fig.err;
+  EXPECT_NE(fig.out.find("the twist in the 2nd somersault does not change the curve"),
+            std::string::npos)
+      << fig.out;
+}
+
 TEST(DesignCli, ScanRefusesCodesItCannotDraw) {
   struct Case {
     std::string args, message;
   };
   for (const Case& c : std::vector<Case>{
            {"--code 5X36D", "the second character must be the direction"},
-           {"--code 5253B", "the scan draws the straight technique; design the piked dive"},
-           {"--code 41/", "the scan draws whole twists"},
-           {"--code 5232D", "the scan draws forward somersaults"},
-           {"--code 802/ --direction forward", "the scan places the twist at take-off"},
+           {"--code 5253B", "the piked somersault needs a somersault shape"},
            {"--code 5132D --somersaults 1.5", "leave out --somersaults"},
            {"--code 5136D --max-twists 2", "5136D has 3 twists"},
+           {"--code 5337D --max-twists 3", "5337D has 3.5 twists; give at least 4"},
            {"--direction back", "--direction goes with a FIG --code"},
        }) {
     const auto r = RunCommand(Salto("scan " + c.args + " --l-min 80 --l-max 80"));

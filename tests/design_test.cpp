@@ -10,7 +10,9 @@
 #include <string>
 
 #include "salto/design/designer.hpp"
+#include "salto/design/joint_ranges.hpp"
 #include "salto/design/scan.hpp"
+#include "salto/design/technique_search.hpp"
 #include "salto/mass_properties.hpp"
 #include "salto/presets/human.hpp"
 #include "salto/presets/one_arm_diver.hpp"
@@ -467,6 +469,190 @@ TEST(Design, OddHalfTwistsCannotStopOnTheAxis) {
     EXPECT_EQ(e.kind(), DesignError::Kind::kUnreachable);
     EXPECT_NE(std::string(e.what()).find("1 half twist (0.5 twists)"), std::string::npos)
         << e.what();
+  }
+}
+
+// A stop action of its own (the arm back up over 0.4 s, quintic: not the mirror) does not stop
+// 1.5 twists on the axis either: the designer refuses with kUnreachable and the nearest
+// approach (exit 2 from the command line, not "did not converge"). Checked by an independent
+// scan of tau3 with the stop at its own length: the reported angle is that scan's minimum, and
+// it exceeds the start's tilt (the stop turns L_B back by about the start's rotation reversed,
+// which at an odd half twist adds to the tilt instead of undoing it, docs/design.md).
+TEST(Design, AnOwnStopActionRefusesOddHalfTwistsWithTheNearestApproach) {
+  Technique t = OneArmTechnique();
+  t.stop = {{"right_arm_abduction", kPi, 0, 0.4, Profile::kQuintic}};
+  Target target{1.5, 1, 1.7};
+  target.plus_half_twist = true;
+  std::string what;
+  try {
+    DesignDive(OneArm(), t, target);
+    ADD_FAILURE() << "1.5 twists with the arm's own stop";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kUnreachable);
+    what = e.what();
+  }
+  EXPECT_NE(what.find("3 half twists (1.5 twists) do not end on the somersault axis with this "
+                      "technique's own stop action"),
+            std::string::npos)
+      << what;
+  const size_t at_l = what.find("At l = "), at_best = what.find("at best ");
+  ASSERT_NE(at_l, std::string::npos) << what;
+  ASSERT_NE(at_best, std::string::npos) << what;
+  const double l = std::stod(what.substr(at_l + 7));
+  const double reported = std::stod(what.substr(at_best + 8)) * kPi / 180;
+  const KickEstimate k = EstimateKick(OneArm(), t);
+  const double T_t = k.period / l;
+  double nearest_half = INFINITY;
+  constexpr int kGrid = 400;
+  for (int i = 0; i <= kGrid; ++i) {
+    Timings tm;
+    tm.tau2 = 0.25;
+    tm.tau4 = 0.4;
+    tm.tau3 = 2 * T_t * i / kGrid;
+    const SimulationResult r = Simulate(BuildDive(OneArm(), t, l, tm, "scan"));
+    nearest_half =
+        std::min(nearest_half, std::acos(std::clamp(-r.L_B.normalized().y(), -1.0, 1.0)));
+  }
+  EXPECT_GT(reported, k.tilt) << what;  // 7.0 deg against a tilt of 6.2 deg
+  // the grid steps 5 ms, where L_B moves ~3 deg per ms near the axis: 0.5 deg
+  EXPECT_NEAR(reported, nearest_half, 0.01) << what;
+  EXPECT_LE(reported, nearest_half + 1e-4) << what;  // the designer's search refines the grid
+}
+
+// A scan of backward somersaults every half twist, in a piked shape: each whole-twist row is a
+// backward design for its flight (the same solve), the odd half twists with the mirrored stop
+// are infeasible rows whose limit is the designer's refusal, and the piked curve of 0 twists is
+// the pure somersault with the pike's I_yy (not the layout's).
+TEST(Design, TheScanDrawsBackwardPikedHalfTwistRows) {
+  const Technique piked = HumanTechniqueIn(BodyPosition::kPike);
+  ScanOptions o;
+  o.somersaults = 2.5;
+  o.l_min = o.l_max = 100;
+  o.max_twists = 1;
+  o.half_twists = true;
+  o.direction = SomersaultDirection::kBackward;
+  const ScanResult s = Scan(HumanBody(), piked, o);
+  ASSERT_EQ(s.rows.size(), 3u);
+  ASSERT_EQ(s.limits.size(), 3u);
+  const double I_pike = SomersaultInertia(HumanBody(), piked);
+  EXPECT_LT(I_pike, 0.8 * SomersaultInertia(HumanBody(), HumanTechnique()));
+  EXPECT_NEAR(s.rows[0].flight_time * 100, 5 * kPi * I_pike, 1e-12 * 100);
+  // half a twist: no core is solved; the limit carries the designer's refusal in degrees
+  EXPECT_EQ(s.rows[1].half_twists, 1);
+  EXPECT_FALSE(s.rows[1].feasible);
+  EXPECT_TRUE(std::isnan(s.rows[1].flight_time));
+  EXPECT_FALSE(s.limits[1].fits_range);
+  EXPECT_NE(s.limits[1].reason.find("1 half twist (0.5 twists) cannot end on the somersault axis"),
+            std::string::npos)
+      << s.limits[1].reason;
+  // one twist backward: the row is the design of its flight
+  const ScanRow& one = s.rows[2];
+  EXPECT_EQ(one.half_twists, 2);
+  ASSERT_TRUE(one.feasible);
+  const Design d = DesignDive(HumanBody(), piked,
+                              {2.5, 1, one.flight_time, false, SomersaultDirection::kBackward});
+  EXPECT_NEAR(d.l, one.l, kSameSolve * one.l);
+  EXPECT_NEAR(d.timings.tau3, one.tau3, kSameSolve);
+  EXPECT_LT(d.dive.L0_B.y(), 0);  // backward
+  // an independent check: the design's dive simulated makes 2.5 backward somersaults, 1 twist
+  const SimulationResult r = Simulate(d.dive);
+  EXPECT_NEAR(r.angles.somersault, 5 * kPi, kLanding);
+  EXPECT_NEAR(std::abs(r.angles.twist - r.intervals.front().angles_start.twist), 2 * kPi, kLanding);
+  EXPECT_EQ(s.max_feasible_half_twists, 2);
+  EXPECT_EQ(s.max_feasible_twists, 1);
+  EXPECT_NE(ScanCsv(s).find("\n0.5,100,nan,nan,nan,nan,0\n1,100,"), std::string::npos)
+      << ScanCsv(s);
+}
+
+// The ranges of motion: the table's ends are inside (the presets' techniques reach them: arms
+// overhead at 180 deg, the tuck's hips at 120), a degree past an end is outside with both
+// numbers in the message, and the designer and the scan refuse it only when asked to.
+TEST(Design, TechniquesOutsideTheRangesOfMotionAreRefusedWhenAsked) {
+  EXPECT_EQ(OutsideRangesOfMotion(HumanTechniqueIn(BodyPosition::kTuck)), "");
+  EXPECT_EQ(OutsideRangesOfMotion(OneArmTechnique()), "");
+  const RangeOfMotion* arm = RangeOfMotionOf("right_shoulder_abduction");
+  ASSERT_NE(arm, nullptr);
+  EXPECT_EQ(arm->lo_deg, -20);
+  EXPECT_EQ(arm->hi_deg, 180);
+  EXPECT_EQ(RangeOfMotionOf("CA1abduction"), nullptr);  // a Yeadon coordinate: no default
+  Technique t = HumanTechnique();
+  t.changes[0].to = -21 * kPi / 180;
+  EXPECT_NE(OutsideRangesOfMotion(t).find("right_shoulder_abduction -21 deg (the twisting "
+                                          "shape) is outside the range of motion [-20, 180] deg"),
+            std::string::npos)
+      << OutsideRangesOfMotion(t);
+  Technique knee = HumanTechnique();
+  knee.stop = {{"right_shoulder_abduction", kPi, 0, 0.25}, {"left_knee_flexion", -0.1, 0, 0.1}};
+  EXPECT_NE(OutsideRangesOfMotion(knee).find("left_knee_flexion -5.73 deg (a move of the stop "
+                                             "action) is outside the range of motion [0, 135]"),
+            std::string::npos)
+      << OutsideRangesOfMotion(knee);
+  DesignOptions o;
+  o.within_ranges = true;
+  try {
+    DesignDive(HumanBody(), t, {1.5, 1, 1.7}, o);
+    ADD_FAILURE() << "-21 deg of abduction is outside the range";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kBadRequest);
+    EXPECT_NE(std::string(e.what()).find("the technique leaves a joint range: "),
+              std::string::npos);
+  }
+  ScanOptions so;
+  so.design = o;
+  so.l_min = so.l_max = 80;
+  EXPECT_THROW(Scan(HumanBody(), t, so), DesignError);
+  // without the check the technique is designed: the range is the only objection
+  const Design d = DesignDive(HumanBody(), t, {1.5, 1, 1.7});
+  ExpectLands(d, 1.5, 1);
+}
+
+// The search's list and order: three techniques for the human in a layout or a pike, the
+// preset's alone for a tuck and for the one-arm diver; every one inside the ranges of motion.
+// The search takes the first that lands, stops at a bad request, and when none lands throws
+// the first one's error with the others' reasons.
+TEST(Design, TheSearchTriesTheBodysTechniquesInOrder) {
+  const auto straight = CandidateTechniques(HumanBody(), BodyPosition::kStraight);
+  ASSERT_EQ(straight.size(), 3u);
+  EXPECT_EQ(CandidateTechniques(HumanBody(), BodyPosition::kPike).size(), 3u);
+  EXPECT_EQ(CandidateTechniques(HumanBody(), BodyPosition::kTuck).size(), 1u);
+  EXPECT_EQ(CandidateTechniques(OneArm(), BodyPosition::kStraight).size(), 1u);
+  for (const BodyPosition p : {BodyPosition::kStraight, BodyPosition::kPike})
+    for (const TechniqueCandidate& c : CandidateTechniques(HumanBody(), p)) {
+      EXPECT_TRUE(c.technique.IsValid(HumanBody(), nullptr)) << c.name;
+      EXPECT_EQ(OutsideRangesOfMotion(c.technique), "") << c.name;
+    }
+  // 3 twists in 1.7 s: the preset's arm needs 15.5 s, the T arms with the right one across land
+  const Target three{1.5, 3, 1.7};
+  const SearchResult found = SearchTechniques(
+      straight, [&](const Technique& t) { return DesignDive(HumanBody(), t, three); });
+  EXPECT_EQ(found.chosen, 1);
+  ASSERT_EQ(found.refused.size(), 1u);
+  EXPECT_NE(found.refused[0].find(NeedAtLeast(15.542)), std::string::npos) << found.refused[0];
+  ExpectLands(*found.design, 1.5, 3);
+  // the same technique designed on its own is the same dive
+  const Design alone = DesignDive(HumanBody(), straight[1].technique, three);
+  EXPECT_EQ(alone.l, found.design->l);
+  // a bad request ends the search at once; no landing throws the first error with the others'
+  int calls = 0;
+  EXPECT_THROW(SearchTechniques(straight,
+                                [&](const Technique&) -> Design {
+                                  ++calls;
+                                  throw DesignError(DesignError::Kind::kBadRequest, "bad");
+                                }),
+               DesignError);
+  EXPECT_EQ(calls, 1);
+  try {
+    SearchTechniques(straight, [&](const Technique& t) -> Design {
+      throw DesignError(DesignError::Kind::kFlightTooShort,
+                        &t == &straight[0].technique ? "first" : "later");
+    });
+    ADD_FAILURE() << "nothing lands";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(e.kind(), DesignError::Kind::kFlightTooShort);
+    EXPECT_EQ(std::string(e.what()),
+              "first; other techniques: arms from a T, the right one across the hips: no such "
+              "dive: later; arms from a T, the right one across the hips, the left leg "
+              "crossed: no such dive: later");
   }
 }
 

@@ -6,8 +6,8 @@
 //
 // The designer is an application of the simulator: the kick model and the master formula
 // (Corollaries of sections 3 and 4) give the starting guess, salto::Simulate gives the exact
-// end state, and a shooting method (Gauss-Newton on the stage-3 duration, a bracketed secant on
-// l) makes it exact. docs/design.md explains the method, its conditions and its limits.
+// end state, and a shooting method (MINPACK's Levenberg-Marquardt and hybrid method on the
+// stage-3 and stage-4 durations, Boost.Math's TOMS 748 on l) makes it exact. docs/design.md explains the method, its conditions and its limits.
 #pragma once
 
 #include <numbers>
@@ -198,6 +198,12 @@ struct DesignOptions {
   double somersault_tolerance = 1e-10;
   /// Iteration limits of the inner (timing) and outer (momentum) solves.
   int max_iterations = 60;
+  /// Refuse (DesignError kBadRequest, with the angle and the range in degrees) a technique that
+  /// takes a coordinate outside its range of motion (joint_ranges.hpp: OutsideRangesOfMotion;
+  /// coordinates without a known range are not checked). Off by default in the library (the
+  /// optimiser bounds its own candidates); on in `salto design`, `salto scan` and
+  /// salto.design unless asked otherwise.
+  bool within_ranges = false;
 
   /// True when the options are in range; otherwise false with a reason in *error.
   bool IsValid(std::string* error) const;
@@ -377,5 +383,13 @@ struct MinimumFlight {
 MinimumFlight FindMinimumFlight(const BodyModel& body, const Technique& technique,
                                 double somersaults, int twists, const DesignOptions& options = {},
                                 SomersaultDirection direction = SomersaultDirection::kForward);
+
+/// FindMinimumFlight for a number of half twists (>= 1). An odd number needs a technique with
+/// its own stop action (Technique::stop): with the mirrored stop no timing returns L_B onto the
+/// axis (DesignError kNoConvergence).
+MinimumFlight FindMinimumFlightHalfTwists(
+    const BodyModel& body, const Technique& technique, double somersaults, int half_twists,
+    const DesignOptions& options = {},
+    SomersaultDirection direction = SomersaultDirection::kForward);
 
 }  // namespace salto::design
