@@ -83,8 +83,11 @@ struct MovePiece {
 /// A measured coordinate between two knots of its table: the cubic of the spline there,
 /// q(t) = c0 + c1 tau + c2 tau^2 + c3 tau^3 with tau = t - t0 (rad, t in s).
 struct CubicPiece {
-  double t0 = 0;                          ///< s, the knot the powers are taken about
-  double c0 = 0, c1 = 0, c2 = 0, c3 = 0;  ///< rad, rad/s, rad/s^2, rad/s^3
+  double t0 = 0;  ///< s, the knot the powers are taken about
+  double c0 = 0;  ///< rad, the angle at t0
+  double c1 = 0;  ///< rad/s, the rate at t0
+  double c2 = 0;  ///< rad/s^2, half the angular acceleration at t0
+  double c3 = 0;  ///< rad/s^3, a sixth of the third derivative
   /// Angle (rad) and rate (rad/s) at time t (s), by Horner's rule.
   void Evaluate(double t, double* q, double* qdot) const {
     const double tau = t - t0;
