@@ -3,9 +3,11 @@
 // scripts/performance.py):
 //
 //   build/bench/salto_perf_set [--trees N] [--humans N] [--repeat N] [--kind NAME] [--seed S]
-//                              [--rtol R]
+//                              [--rtol R] [--write DIR]
 //
-// (R: the timed runs' tolerance, by default SimulateOptions' own)
+// (R: the timed runs' tolerance, by default SimulateOptions' own; --write DIR writes the chosen
+// dives as dive files DIR/KIND_SEED.yaml instead of timing them, for `salto bench` and
+// salto_simbody_bench)
 // label, kind, seed, segments, coordinates, moving_coordinates, moves, duration (s),
 // us_per_dive_min (the fastest of the timed runs, as `salto bench`'s us_per_dive_min) and
 // us_per_dive_median, rhs_evaluations, steps, rejected_steps, stages (the intervals between
@@ -17,6 +19,7 @@
 // simulations.
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -26,6 +29,7 @@
 #include <vector>
 
 #include "dive_set.hpp"
+#include "salto/io/dive_file.hpp"
 #include "salto/simulate.hpp"
 
 namespace {
@@ -42,12 +46,13 @@ struct Args {
   std::optional<std::string> kind;              // only dives of this kind
   std::optional<std::uint64_t> seed;            // only dives of this seed
   double rtol = salto::SimulateOptions{}.rtol;  // of the timed runs
+  std::optional<std::string> write;             // a folder to write the dives to
 };
 
 [[noreturn]] void Usage(const std::string& why) {
   std::cerr << "salto_perf_set: " << why
             << "\nusage: salto_perf_set [--trees N] [--humans N] [--repeat N] [--kind "
-               "tree|human|human_sampled] [--seed S] [--rtol R]\n";
+               "tree|human|human_sampled] [--seed S] [--rtol R] [--write DIR]\n";
   std::exit(2);
 }
 
@@ -62,6 +67,8 @@ Args Parse(int argc, char** argv) {
     const bool whole = *end == '\0' && number >= 0;
     if (flag == "--kind") {
       a.kind = value;
+    } else if (flag == "--write") {
+      a.write = value;
     } else if (flag == "--rtol") {
       a.rtol = std::strtod(value.c_str(), &end);
       if (*end != '\0' || !(a.rtol > 0)) Usage("--rtol: not a positive number: " + value);
@@ -107,6 +114,21 @@ int main(int argc, char** argv) {
     const bool twin_needs_it = label.kind == DiveKind::kHuman && args.kind == "human_sampled";
     if ((!wanted && !twin_needs_it) || (args.seed && *args.seed != label.seed)) continue;
     const salto::Dive dive = recipe.Build();
+    if (args.write) {
+      if (!wanted) continue;
+      const std::string path = *args.write + "/" + salto::bench::KindName(label.kind) + "_" +
+                               std::to_string(label.seed) + ".yaml";
+      std::ofstream out(path);
+      out << "# salto_perf_set --kind " << salto::bench::KindName(label.kind) << " --seed "
+          << label.seed << ": " << label.Name() << " (bench/dive_set.hpp)\n"
+          << salto::io::CanonicalDiveYaml(dive);
+      if (!out) {
+        std::cerr << "salto_perf_set: cannot write " << path << "\n";
+        return 1;
+      }
+      std::cout << path << std::endl;
+      continue;
+    }
     const salto::SimulationResult reference = salto::Simulate(dive, tight);
     if (label.kind == DiveKind::kHuman) formula_reference[label.seed] = reference.q_WB;
     if (!wanted) continue;
