@@ -31,6 +31,7 @@ import platform
 import re
 import statistics
 import subprocess
+import tempfile
 import sys
 import textwrap
 from pathlib import Path
@@ -591,14 +592,17 @@ def dive_set_section(perf_set, info, quick, image_base):
         text.append(
             "Every coordinate on its own timing makes many short stages (the intervals between "
             "the starts and ends of moves, each integrated afresh): in the median, "
-            + " and ".join(short) + ". Where the time goes (`perf record` over the 30 whole-body "
-            "dives as formulas, 2026-12-17): a quarter in `UpdateSegmentKinematics` and a tenth "
-            "in glibc's `sincos` under it, with `GeneralInertia`, `MassSums::AddBody` and "
-            "`AddComposite` another fifth: an arm whose shoulder moves in two coordinates, or "
-            "whose elbow moves at the same time, is not a limb swung by one coordinate, so these "
-            "stages take the general path, which poses and sums the moving segments on every "
-            "evaluation; the profiles' `MovePiece::Progress` take a tenth, the stepper's algebra "
-            "little.")
+            + " and ".join(short) + ". Such stages take the general path "
+            "(`detail/posed_bodies.hpp`), which poses the moving composites at all nine new stage "
+            "times of an rkf78 step at once, as structures of arrays that vectorise. Where the "
+            "time goes (`perf record` over the whole-body dives as formulas, 2026-12-18): a "
+            "third in the posed bodies' evaluations (a quarter in the kinematics and the sums, a "
+            "tenth in the moves' profiles, `MovePiece::Progress`), a third in the set-up of the "
+            "stages (the poses at a stage's start, `UpdateSegmentPose`, the welded composites, "
+            "the plan of the posed bodies) and a sixth in the stepper and the driver. The "
+            "evaluations are at the arithmetic's limit without fused multiply-adds (about 70 ns "
+            "per stage time for the whole-body dives); what is left is fewer stages' set-up and "
+            "fewer steps.")
         text.append("")
     targets = []
     humans = [d["us_per_dive_min"] for d in dives if d["kind"] == "human"]
@@ -606,11 +610,19 @@ def dive_set_section(perf_set, info, quick, image_base):
         targets.append(f"a whole-body dive with every limb on its own timing under 100 us (here "
                        f"{fmt_us(statistics.median(humans))} in the median, "
                        f"{fmt_us(min(humans))} at best)")
+    nine = [d["us_per_dive_min"] for d in dives if d["kind"] == "tree" and 8 <= d["segments"] <= 10]
+    if nine:
+        targets.append(f"a 9-segment branched tree with 2- and 3-axis joints under 200 us (here "
+                       f"the trees of 8-10 segments take {fmt_us(statistics.median(nine))} in the "
+                       f"median)")
     mid = [d["us_per_dive_min"] for d in dives if d["kind"] == "tree" and 14 <= d["segments"] <= 16]
     if mid:
         targets.append(f"a random 15-segment tree with multi-axis joints under 300 us (here the "
                        f"trees of 14-16 segments take {fmt_us(statistics.median(mid))} in the "
                        f"median)")
+    if ratios:
+        targets.append(f"measured motion within 1.5 times the same motion by formula (here "
+                       f"{statistics.median(ratios):.2f} times in the median)")
     if targets:
         text.append("Issue #18's targets for such dives: " + "; ".join(targets) + ".")
         text.append("")
@@ -759,15 +771,18 @@ and with `--integrate-rigid`.
 The cost of an evaluation grows linearly with the segment count (one pass out, one in; the
 benchmark's tree moves every joint, so each segment is posed on every evaluation). In a real dive
 far fewer bodies are summed: the segments that do not move relative to the root are summed once
-per interval, a moving segment carries the segments welded below it as one composite body, and a
-limb swung by one coordinate from a fixed parent (an arm at the shoulder, a leg at the hip) is a
-trigonometric polynomial of degree 2 in its angle, fitted exactly per interval; when every move
-of a stage swings limbs alike (the same timing and profile, spans equal up to sign: the
-one-armed diver), the whole body's I and A / u' are fitted in the one common angle u, and the
-segment sums are not made at all during the stage. Integrators ask
-for the inertia terms I^-1 and I^-1 A at repeated times (rkf78's 13 stages lie on 10), which are
-remembered (a hashed table of times); before each rkf78 step the driver has those of all its stage
-times computed together, which for the common angle the compiler vectorises.
+per interval (each segment's sums kept from one interval to the next while its pose stays), a
+moving segment carries the segments welded below it as one composite body, and the composites
+are posed by Rodrigues' formula applied to the frame before each moving axis, whose first axis on
+a parent fixed in the root costs three multiply-adds per entry. When every move of a stage swings
+limbs alike (the same timing and profile, spans equal up to sign: the one-armed diver), the
+whole body's I and A / u' are fitted in the one common angle u, and the segment sums are not
+made at all during the stage. Integrators ask for the inertia terms I^-1 and I^-1 A at repeated
+times (rkf78's 13 stages lie on 10), which are remembered (a hashed table of times); before each
+rkf78 step the driver has those of all its stage times computed together, one structure of
+arrays over the times, whose loops the compiler vectorises on both paths. Measured angles are
+one cubic between two knots, evaluated like a move's formula, and the spans between knots of a
+stage keep the stage's bodies and sums.
 
 ## salto against Simbody at equal final accuracy
 
@@ -798,7 +813,8 @@ never finishes, so it is left out.
 The performance issue asks for salto to be at least 1000 times faster than Simbody at equal final
 accuracy{target_status}; for a 15-segment human dive to take at most 150 us{human_status}; and for
 the one-armed 1.5-somersault dive (`one_arm_1.5_somersaults_2_twists`) to take at most 30
-us{speed_status}.
+us{speed_status}. Issue #18 asks the same for motions nobody tuned, at least 2000 times faster
+than Simbody{set_ratio_status}, and the benchmark set's targets above.
 
 What made the difference (2026-12-12, each step measured on the one-arm and human pike dives):
 remembering the inertia terms at repeated stage times (78 -> 68 us and 288 -> 220 us), composite
@@ -878,6 +894,21 @@ the stage state (no change in time). The one-arm dive's final error (1.3e-9 rad 
 comes from the first arm move: integrating that move alone at 1e-14 leaves 1.6e-10; the twisting
 stage after it amplifies the move's error about sixfold.
 
+On 2026-12-18, for motions nobody tuned (the benchmark set's dives at rtol 1e-11, the fastest of
+runs in one process, A and B builds alternately; whole-body dives as formulas, the 14-segment
+human with 10-12 coordinates on their own timings): the general path evaluates all of a step's
+stage times at once, the moving composites posed by Rodrigues' formula on structures of arrays
+(`detail/posed_bodies.hpp`: ~500 -> ~255 us per dive; random trees 1.6-2x faster), and it
+replaces the fitted swung limbs wherever the common angle does not apply (the same cost per
+evaluation and nothing to fit, 3 % faster); the stages' set-up poses the segments without their
+velocities, sums about one point fixed for the dive and keeps each segment's pose and sums while
+its angles stay (~255 -> ~195 us); the moves' profiles and the angles' sines through local
+arrays, so that they vectorise (1.4 %); measured angles as one cubic between knots, the spans
+between knots of a stage keeping the stage's bodies (the measured arm 52 -> 31 us, the sampled
+human set ~600 -> ~330 us). Measured and not kept: exactly nine lanes for rkf78's nine new stage
+times instead of twelve (2.6 % slower: the scalar remainder costs more than three idle lanes);
+skipping identity offset rotations in the poses (no gain).
+
 The machines differ: this one-arm dive took 47 us on 2026-12-12's machine and 79-87 us on
 2026-12-16's with the same code, and on the latter a loop of dependent integer additions (one
 cycle each) ran at 0.6 to 1.3 G iterations per second within one hour, so wall times there are
@@ -917,6 +948,9 @@ def main():
         build = ROOT / build
     perf_set = build / "bench" / "salto_perf_set"
     dive_set_image = ROOT / "docs" / "images" / "dive_set"
+    global DEFAULT_RTOL
+    if (build / "apps" / "salto").exists():
+        DEFAULT_RTOL = default_rtol(build / "apps" / "salto")
     if args.only_dive_set:
         if not perf_set.exists():
             sys.exit(f"performance.py: {perf_set} is missing: build it first")
@@ -931,8 +965,6 @@ def main():
         progress(f"wrote the benchmark set's section of {args.out} and {dive_set_image}.png/.svg")
         return
     salto = build / "apps" / "salto"
-    global DEFAULT_RTOL
-    DEFAULT_RTOL = default_rtol(salto)
     salto_bench = build / "bench" / "salto_bench"
     simbody_bench = build / "bench" / "salto_simbody_bench"
     for b in (salto, salto_bench):
@@ -951,7 +983,20 @@ def main():
     simbody = None
     if not args.no_simbody and simbody_bench.exists():
         progress("salto against Simbody (a few minutes)")
-        simbody = json.loads(run([simbody_bench, "--json", "--rounds", "3" if args.quick else "9"]))
+        # three examples, and two whole-body dives of the benchmark set (every limb on its own
+        # timing; the random trees' linear moves Simbody cannot prescribe)
+        files = [ROOT / "examples" / f for f in
+                 ("default.yaml", "one_arm_1.5_somersaults_2_twists.yaml",
+                  "human_pike_two_and_half.yaml")]
+        perf_set = build / "bench" / "salto_perf_set"
+        with tempfile.TemporaryDirectory() as tmp:
+            if perf_set.exists():
+                for seed in (1, 2):
+                    files += [Path(line) for line in run(
+                        [perf_set, "--kind", "human", "--seed", str(seed), "--humans", "2",
+                         "--trees", "0", "--write", tmp]).split()]
+            simbody = json.loads(run([simbody_bench, "--json", "--rounds",
+                                      "3" if args.quick else "9"] + [str(f) for f in files]))
 
     plot(points, names, simbody, Path(args.image))
 
@@ -1015,6 +1060,11 @@ def main():
         target_status = (f": met on every dive and target measured here (the smallest ratio is "
                          f"{worst:.0f})" if worst >= 1000 else
                          f": not met on every dive measured here (the smallest ratio is {worst:.0f})")
+    set_ratios = [r for e, _, _, r in ratios if e.startswith("human_")] if ratios else []
+    set_ratio_status = (
+        f" on the set's whole-body dives (`human_1`, `human_2`: here {min(set_ratios):.0f} to "
+        f"{max(set_ratios):.0f} times, " + ("met" if min(set_ratios) >= 2000 else "not met") + ")"
+        if set_ratios else "")
     speed_status, human_status = "", ""
     humans = [(b["cpu_time"], b["name"].split("/")[1]) for b in sims
               if segments.get(b["name"].split("/")[1], (0,))[0] in (14, 15)]
@@ -1048,7 +1098,7 @@ def main():
         default_note=default_note, simulate_table=simulate_table, rhs_table=rhs_table,
         simbody_table=simbody_table, simbody_summary=simbody_summary,
         threads_table=threads_section(threads_runs), design_table=design_section(design_runs), target_status=target_status,
-        speed_status=speed_status, human_status=human_status,
+        set_ratio_status=set_ratio_status, speed_status=speed_status, human_status=human_status,
         closed_form_table=closed_form_table, instructions_table=instructions_table,
         dive_set=dive_set)
     Path(args.out).write_text(reflow(page).rstrip() + "\n")
