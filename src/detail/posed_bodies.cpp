@@ -46,6 +46,18 @@ void FinishInertiaTerms(const MassSums& fixed, double mass, const double (*sum)[
   StoreInertiaTerms(I, A, n, l_ref, out);
 }
 
+// M <- M C at every time, for a fixed rotation C: row r of M (rows of 3 entries) times C.
+template <int N>
+void TimesFixed(const Eigen::Matrix3d& C, double (&M)[9][N]) {
+  double T[9][N];
+  for (int r = 0; r < 3; ++r)
+    for (int e = 0; e < 3; ++e)
+      for (int i = 0; i < N; ++i)
+        T[3 * r + e][i] =
+            M[3 * r][i] * C(0, e) + M[3 * r + 1][i] * C(1, e) + M[3 * r + 2][i] * C(2, e);
+  std::copy(&T[0][0], &T[0][0] + 9 * N, &M[0][0]);
+}
+
 }  // namespace
 
 void PosedBodies::Reserve(const BodyModel& model) {
@@ -232,15 +244,7 @@ void PosedBodies::EvaluateLanes(const MassSums& fixed, double l_ref, const doubl
               M[3 * r + e][i] = J.U0(r, e) + (c[i] * J.K0(r, e) + s[i] * J.X0(r, e));
         for (int a = 0; a < 3; ++a)
           for (int i = 0; i < N; ++i) w[a][i] = J.u0[a] * qdot[i];
-        if (!F.after_is_identity) {
-          double T[9][N];
-          for (int r = 0; r < 3; ++r)
-            for (int e = 0; e < 3; ++e)
-              for (int i = 0; i < N; ++i)
-                T[3 * r + e][i] = M[3 * r][i] * F.after(0, e) + M[3 * r + 1][i] * F.after(1, e) +
-                                  M[3 * r + 2][i] * F.after(2, e);
-          std::copy(&T[0][0], &T[0][0] + 9 * N, &M[0][0]);
-        }
+        if (!F.after_is_identity) TimesFixed(F.after, M);
       } else {
         for (int e = 0; e < 9; ++e)
           for (int i = 0; i < N; ++i) M[e][i] = J.R0(e / 3, e % 3);
@@ -267,15 +271,7 @@ void PosedBodies::EvaluateLanes(const MassSums& fixed, double l_ref, const doubl
           M[3 * r + 1][i] = ua1 + (c[i] * (m1 - ua1) + s[i] * x1);
           M[3 * r + 2][i] = ua2 + (c[i] * (m2 - ua2) + s[i] * x2);
         }
-      if (!F.after_is_identity) {
-        double T[9][N];
-        for (int r = 0; r < 3; ++r)
-          for (int e = 0; e < 3; ++e)
-            for (int i = 0; i < N; ++i)
-              T[3 * r + e][i] = M[3 * r][i] * F.after(0, e) + M[3 * r + 1][i] * F.after(1, e) +
-                                M[3 * r + 2][i] * F.after(2, e);
-        std::copy(&T[0][0], &T[0][0] + 9 * N, &M[0][0]);
-      }
+      if (!F.after_is_identity) TimesFixed(F.after, M);
     }
     Pose& S = poses_[jx];
     for (int e = 0; e < 9; ++e) std::copy_n(M[e], N, S.R[e]);
