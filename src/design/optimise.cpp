@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/uniform_01.hpp>
 #include <cmath>
@@ -21,18 +20,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = kPi / 180;
-
-// Usual adult ranges of motion (docs/optimise.md, "Joint ranges"), in the body models' signs
-// (docs/bodies.md): abduction away from the midline, flexion forward, knees bending back.
-constexpr std::array<JointRangeInfo, 7> kRanges = {{
-    {"shoulder_abduction", -20, 180, "20 deg across the body .. overhead"},
-    {"arm_abduction", -20, 180, "20 deg across the body .. overhead"},
-    {"shoulder_flexion", -40, 180, "40 deg behind the body .. overhead in front"},
-    {"elbow_flexion", 0, 145, "straight .. fully bent"},
-    {"hip_flexion", -20, 120, "20 deg extended .. thigh to the chest"},
-    {"hip_abduction", -20, 45, "20 deg crossed over the other leg .. 45 deg out"},
-    {"knee_flexion", 0, 135, "straight .. fully bent"},
-}};
 
 bool EndsWith(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
@@ -416,12 +403,10 @@ std::vector<OptimiseParameter> ParametersAt(const Layout& L, const std::vector<d
 
 }  // namespace
 
-std::span<const JointRangeInfo> DefaultJointRanges() { return kRanges; }
-
 std::optional<JointRange> DefaultJointRange(std::string_view coordinate) {
-  for (const JointRangeInfo& r : kRanges)
-    if (EndsWith(coordinate, r.suffix)) return JointRange{r.lo_deg * kDeg, r.hi_deg * kDeg};
-  return std::nullopt;
+  const RangeOfMotion* r = RangeOfMotionOf(coordinate);
+  if (!r) return std::nullopt;
+  return JointRange{r->lo_deg * kDeg, r->hi_deg * kDeg};
 }
 
 const char* ObjectiveName(Objective objective) {

@@ -23,6 +23,7 @@
 
 #include "salto/body.hpp"
 #include "salto/design/designer.hpp"
+#include "salto/design/joint_ranges.hpp"
 #include "salto/design/timing_errors.hpp"
 #include "salto/parallel.hpp"
 
@@ -34,17 +35,12 @@ struct JointRange {
   double hi = 0;  ///< rad, the upper end (>= lo)
 };
 
-/// A default joint range for coordinates whose name ends in `suffix` (docs/optimise.md gives
-/// the sources: the usual ranges of motion of adults, in the body model's sign conventions).
-struct JointRangeInfo {
-  const char* suffix;  ///< e.g. "shoulder_abduction"
-  double lo_deg;       ///< deg, the lower end
-  double hi_deg;       ///< deg, the upper end
-  const char* note;    ///< what the ends mean, e.g. "20 deg across the body .. overhead"
-};
-/// Every default range.
-std::span<const JointRangeInfo> DefaultJointRanges();
-/// The default range of a coordinate by its name's ending, or nullopt.
+/// A default joint range by the coordinate name's ending: the range of motion of
+/// joint_ranges.hpp, the one table of docs/optimise.md ("Joint ranges").
+using JointRangeInfo = RangeOfMotion;
+/// Every default range: RangesOfMotion().
+inline std::span<const JointRangeInfo> DefaultJointRanges() { return RangesOfMotion(); }
+/// The default range of a coordinate by its name's ending (RangeOfMotionOf) in rad, or nullopt.
 std::optional<JointRange> DefaultJointRange(std::string_view coordinate);
 
 /// What the optimiser optimises.
