@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "design_inputs.hpp"
 #include "progress.hpp"
 #include "salto/design/code_design.hpp"
 #include "salto/design/designer.hpp"
@@ -19,8 +20,6 @@
 #include "salto/design/scan.hpp"
 #include "salto/design/technique_search.hpp"
 #include "salto/io/dive_file.hpp"
-#include "salto/presets/human.hpp"
-#include "salto/presets/one_arm_diver.hpp"
 #include "salto/units.hpp"
 
 namespace salto::cli {
@@ -189,28 +188,17 @@ Resolved Resolve(const BodyArgs& a,
     throw BadInput(fmt::format("--split: found {}; expected a share in [0, 1]", a.split));
   std::vector<design::ShapeChange> moves;
   for (const std::string& m : a.moves) moves.push_back(ParseMove(m));
-  Resolved r;
-  design::Technique base;
-  std::optional<Dive> dive;
-  if (a.body == "one_arm_diver") {
-    r.body = std::make_unique<BodyModel>(BodyModel::Build(OneArmDiver()));
-    base = design::OneArmTechnique(a.move_time);
-  } else if (a.body == "human") {
-    r.body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
-    base = design::HumanTechniqueIn(position, a.move_time);
-  } else {
-    dive.emplace(LoadBody(a.body));
-    if (dive->duration == 0) r.body_file = a.body;
-    if (moves.empty() && a.start.empty() && a.contact_tilt == 0)
-      throw BadInput(
-          fmt::format("--body {}: a body from a file needs its twist-starting move: give --move "
-                      "COORD:FROM_DEG:TO_DEG (or --start, --contact-tilt)",
-                      a.body));
-    r.body = std::make_unique<BodyModel>(dive->body);
-  }
+  DesignBody body = LoadDesignBody(a.body, position, a.move_time);
+  if (body.dive && moves.empty() && a.start.empty() && a.contact_tilt == 0)
+    throw BadInput(
+        fmt::format("--body {}: a body from a file needs its twist-starting move: give --move "
+                    "COORD:FROM_DEG:TO_DEG (or --start, --contact-tilt)",
+                    a.body));
   const Profile profile = ProfileNamed(a.profile).value();  // checked by --profile
-  r.technique = design::ComposeTechnique(*r.body, base, moves, dive ? &dive->motion : nullptr,
-                                         a.move_time, profile);
+  Resolved r;
+  r.technique = TechniqueOn(body, moves, a.move_time, profile);
+  r.body = std::move(body.model);
+  r.body_file = body.body_file;
   for (const std::string& m : a.start)
     r.technique.start.push_back(ParseActionMove(m, "--start", profile));
   for (const std::string& m : a.stop)
@@ -279,15 +267,7 @@ struct CodeArgs {
   double flight_time = 0;
 };
 CodeTarget TargetOfCode(const CodeArgs& a) {
-  design::DiveCodeOptions options;
-  if (a.direction == "forward") options.fig_direction = design::Direction::kForward;
-  if (a.direction == "back") options.fig_direction = design::Direction::kBack;
-  design::DiveCode d;
-  try {
-    d = design::ParseDiveCode(a.code, options);
-  } catch (const design::DiveCodeError& e) {
-    throw BadInput(e.what());
-  }
+  const design::DiveCode d = ParseCode(a.code, a.direction);
   if (d.notation == design::Notation::kWorldAquatics && !a.direction.empty())
     throw BadInput(
         fmt::format("--direction: {} is a World Aquatics dive number, which names its "

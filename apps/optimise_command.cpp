@@ -11,12 +11,11 @@
 #include <optional>
 
 #include "command.hpp"
+#include "design_inputs.hpp"
 #include "progress.hpp"
 #include "salto/design/dive_code.hpp"
 #include "salto/design/optimise.hpp"
 #include "salto/io/dive_file.hpp"
-#include "salto/presets/human.hpp"
-#include "salto/presets/one_arm_diver.hpp"
 #include "salto/units.hpp"
 
 namespace salto::cli {
@@ -69,15 +68,7 @@ design::Target TargetOf(const OptimiseArgs& a, bool fixed_twists) {
     if (!std::isnan(a.somersaults) || a.twists != -1)
       throw BadInput(
           "--code gives the somersaults and twists: leave out --somersaults and --twists");
-    design::DiveCodeOptions options;
-    if (a.direction == "forward") options.fig_direction = design::Direction::kForward;
-    if (a.direction == "back") options.fig_direction = design::Direction::kBack;
-    design::DiveCode d;
-    try {
-      d = design::ParseDiveCode(a.code, options);
-    } catch (const design::DiveCodeError& e) {
-      throw BadInput(e.what());
-    }
+    const design::DiveCode d = ParseCode(a.code, a.direction);
     if (d.position == design::Position::kPike || d.position == design::Position::kTuck)
       throw BadInput(fmt::format(
           "{} ({}): the optimiser designs in the layout shape; piked and tucked codes are not "
@@ -185,30 +176,18 @@ int RunOptimise(const OptimiseArgs& a) {
   o.free = a.free;
   for (const std::string& b : a.bounds) o.bounds.push_back(ParseBounds(b));
 
-  std::unique_ptr<BodyModel> body;
-  design::Technique base;
-  std::string body_file;
-  if (a.body == "one_arm_diver") {
-    body = std::make_unique<BodyModel>(BodyModel::Build(OneArmDiver()));
-    base = design::OneArmTechnique();
-  } else if (a.body == "human") {
-    body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
-    base = design::HumanTechnique();
-  } else {
-    const Dive dive = LoadBody(a.body);
-    if (dive.duration == 0) body_file = a.body;
-    body = std::make_unique<BodyModel>(dive.body);
-    base = design::ComposeTechnique(*body, {}, {}, &dive.motion, design::Technique{}.move_time,
-                                    Profile::kCosine);
-  }
+  const DesignBody body =
+      LoadDesignBody(a.body, design::BodyPosition::kStraight, design::Technique{}.move_time);
+  const design::Technique base =
+      TechniqueOn(body, {}, design::Technique{}.move_time, Profile::kCosine);
   std::string why;
-  if (!o.IsValid(*body, base, &why)) throw BadInput(why);
+  if (!o.IsValid(*body.model, base, &why)) throw BadInput(why);
 
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<design::OptimiseResult> optimised;
   try {
     ProgressBar bar("optimise", !a.no_progress && !a.json);
-    optimised.emplace(design::Optimise(*body, base, o, {a.threads, bar.Callback()}));
+    optimised.emplace(design::Optimise(*body.model, base, o, {a.threads, bar.Callback()}));
   } catch (const design::DesignError& e) {
     if (e.kind() == design::DesignError::Kind::kNoConvergence) {
       std::cerr << "salto: " << design::Describe(e) << "\n";
@@ -260,9 +239,9 @@ int RunOptimise(const OptimiseArgs& a) {
       d.off_axis);
   namespace fs = std::filesystem;
   const std::string relative_body =
-      body_file.empty()
+      body.body_file.empty()
           ? ""
-          : fs::relative(fs::absolute(body_file), fs::absolute(a.out).parent_path()).string();
+          : fs::relative(fs::absolute(body.body_file), fs::absolute(a.out).parent_path()).string();
   std::vector<std::pair<std::string, std::string>> files{
       {a.out, header + io::CanonicalDiveYaml(d.dive, relative_body)}};
   if (!a.history.empty()) files.push_back({a.history, HistoryCsv(r)});
