@@ -44,13 +44,13 @@ ResolvedBody ResolveBody(const py::object& body) {
 }
 
 design::Technique MakeTechnique(const ResolvedBody& body, const py::object& moves_arg,
-                                double move_time, Profile profile, bool has_actions) {
+                                double move_time, Profile profile, bool moves_optional) {
   std::vector<design::ShapeChange> moves;
   for (const auto& [coordinate, from, to] :
        moves_arg.cast<std::vector<std::tuple<std::string, double, double>>>())
     moves.push_back({coordinate, from, to});
   const bool from_dive = body.preset != "one_arm_diver" && body.preset != "human";
-  if (from_dive && moves.empty() && !has_actions)
+  if (from_dive && moves.empty() && !moves_optional)
     throw design::DesignError(design::DesignError::Kind::kBadRequest,
                               "a body from a dive needs its twist-starting move: give "
                               "moves=[(COORD, FROM_DEG, TO_DEG)]");
@@ -59,6 +59,17 @@ design::Technique MakeTechnique(const ResolvedBody& body, const py::object& move
                                                                 : design::Technique{};
   return design::ComposeTechnique(*body.model, base, moves,
                                   from_dive ? &body.dive->motion : nullptr, move_time, profile);
+}
+
+py::dict TimingsDict(const design::Timings& t) {
+  py::dict d;
+  d["tau1"] = t.tau1;
+  d["tau2"] = t.tau2;
+  d["tau3"] = t.tau3;
+  d["tau4"] = t.tau4;
+  d["tau5"] = t.tau5;
+  d["flight_time"] = t.flight_time();
+  return d;
 }
 
 namespace {
@@ -129,20 +140,13 @@ py::dict KickEstimateDict(const design::KickEstimate& k) {
 
 py::dict DesignDict(design::Design& d) {
   py::dict out;
-  py::dict target, timings, terms;
+  py::dict target, terms;
   target["somersaults"] = d.target.somersaults;
   target["twists"] = d.target.twists;
   target["flight_time"] = d.target.flight_time;
   target["plus_half_twist"] = d.target.plus_half_twist;
   target["direction"] =
       d.target.direction == design::SomersaultDirection::kBackward ? "backward" : "forward";
-  const design::Timings& t = d.timings;
-  timings["tau1"] = t.tau1;
-  timings["tau2"] = t.tau2;
-  timings["tau3"] = t.tau3;
-  timings["tau4"] = t.tau4;
-  timings["tau5"] = t.tau5;
-  timings["flight_time"] = t.flight_time();
   const design::MasterFormulaTerms& f = d.terms;
   terms["E_s"] = f.E_s;
   terms["E2_mean"] = f.E2_mean;
@@ -153,7 +157,7 @@ py::dict DesignDict(design::Design& d) {
   terms["dynamic"] = f.dynamic;
   out["target"] = target;
   out["l"] = d.l;
-  out["timings"] = timings;
+  out["timings"] = TimingsDict(d.timings);
   out["return_adjusted"] = d.return_adjusted;
   out["kick"] = KickEstimateDict(d.kick);
   out["kick_l"] = d.kick_l;

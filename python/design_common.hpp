@@ -1,5 +1,6 @@
-// The body and technique arguments that salto.design, salto.scan and salto.kick share, resolved
-// the way `salto design --body ... --move ...` resolves them (apps/design_command.cpp).
+// The body and technique arguments that salto.design, salto.scan, salto.kick and salto.optimise
+// share, resolved the way `salto design --body ... --move ...` resolves them
+// (apps/design_inputs.hpp), and the results' pieces they share.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -29,8 +30,13 @@ ResolvedBody ResolveBody(const py::object& body);
 /// replace a preset's technique (the preset's own when there are none: OneArmTechnique,
 /// HumanTechnique); on a dive's body they are required, and the coordinates they do not name
 /// hold the dive's take-off angles. Not checked against the body (Technique::Check).
-/// has_actions: start moves or a contact tilt follow, so a dive's body needs no moves.
+/// moves_optional: a dive's body needs no moves (start moves or a contact tilt follow, or the
+/// optimiser chooses the moves).
 design::Technique MakeTechnique(const ResolvedBody& body, const py::object& moves, double move_time,
-                                Profile profile, bool has_actions = false);
+                                Profile profile, bool moves_optional = false);
+
+/// The stage timings as salto.design and salto.optimise return them: tau1 .. tau5 and
+/// flight_time, s.
+py::dict TimingsDict(const design::Timings& t);
 
 }  // namespace salto::python

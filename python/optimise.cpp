@@ -15,17 +15,6 @@
 namespace salto::python {
 namespace {
 
-py::dict TimingsDict(const design::Timings& t) {
-  py::dict d;
-  d["tau1"] = t.tau1;
-  d["tau2"] = t.tau2;
-  d["tau3"] = t.tau3;
-  d["tau4"] = t.tau4;
-  d["tau5"] = t.tau5;
-  d["flight_time"] = t.flight_time();
-  return d;
-}
-
 py::dict OptimiseDict(design::OptimiseResult& r) {
   py::dict out;
   design::Design& d = r.design;
@@ -148,12 +137,10 @@ void RegisterOptimise(py::module_& m) {
          py::object progress, const std::string& move_timing) {
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         const ResolvedBody body = ResolveBody(body_arg);
+        // the preset's technique, or the dive's take-off angles held: the free coordinates move
         const design::Technique base =
-            body.preset == "one_arm_diver" ? design::OneArmTechnique()
-            : body.preset == "human"
-                ? design::HumanTechnique()
-                : design::ComposeTechnique(*body.model, {}, {}, &body.dive->motion,
-                                           design::Technique{}.move_time, Profile::kCosine);
+            MakeTechnique(body, py::list(), design::Technique{}.move_time, Profile::kCosine,
+                          /*moves_optional=*/true);
         design::OptimiseOptions o;
         const std::optional<design::Objective> named = design::ObjectiveNamed(objective);
         if (!named)
