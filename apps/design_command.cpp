@@ -250,14 +250,6 @@ struct DesignArgs {
 
 using CodeTarget = design::CodeRequest;
 
-std::string Ordinal(int k) {
-  const char* suffix = k % 10 == 1 && k % 100 != 11   ? "st"
-                       : k % 10 == 2 && k % 100 != 12 ? "nd"
-                       : k % 10 == 3 && k % 100 != 13 ? "rd"
-                                                      : "th";
-  return fmt::format("{}{}", k, suffix);
-}
-
 // Reads --code (and --direction) into a target with flight time T (s), refusing what the
 // designer cannot make: the piked and tucked somersault shapes, and FIG codes that twist in more
 // than one somersault. split_given: --split was given (a FIG code's twisting somersault sets it).
@@ -307,7 +299,7 @@ int RunDesign(const DesignArgs& a) {
     throw BadInput(fmt::format(
         "--split: {} ({}) places the twist in the {} somersault, which sets the split; leave "
         "out --split",
-        coded->code.text, coded->code.Describe(), Ordinal(coded->twisting_somersault)));
+        coded->code.text, coded->code.Describe(), design::Ordinal(coded->twisting_somersault)));
   std::optional<design::Design> designed;
   double split = options.split;
   auto design_one = [&](const design::Technique& t) {
@@ -332,7 +324,7 @@ int RunDesign(const DesignArgs& a) {
         for (const std::string& why : found.refused) refused += "; " + why;
         search = fmt::format(
             "{}, the {} of the {} techniques the body's coordinates allow, tried in order{}",
-            chosen.name, Ordinal(found.chosen + 1), candidates.size(), refused);
+            chosen.name, design::Ordinal(found.chosen + 1), candidates.size(), refused);
       }
     } else {
       designed.emplace(design_one(r.technique));
@@ -376,7 +368,7 @@ int RunDesign(const DesignArgs& a) {
   std::string placed;
   if (coded && coded->twisting_somersault > 0 && n > 0)
     placed = fmt::format("the twist in the {} somersault (split {:.6g})",
-                         Ordinal(coded->twisting_somersault), options.split);
+                         design::Ordinal(coded->twisting_somersault), options.split);
   const std::string code_line =
       coded ? fmt::format("# {}: {}{}.\n", coded->code.text, coded->code.Describe(),
                           placed.empty() ? "" : "; " + placed)
@@ -535,7 +527,7 @@ int RunScan(const ScanArgs& a) {
       verdict += fmt::format(
           "; the twist in the {} somersault does not change the curve (only tau1 + tau5 "
           "counts); salto design checks that the twisting phase fits in it",
-          Ordinal(coded->twisting_somersault));
+          design::Ordinal(coded->twisting_somersault));
     report += fmt::format("# {}: {}: {}\n", coded->code.text, coded->code.Describe(), verdict);
   }
   std::cout << report;

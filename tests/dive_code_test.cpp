@@ -403,5 +403,21 @@ TEST(DiveCodeErrors, EveryByteInEveryPlace) {
   }
 }
 
+// The ordinals of the messages: 11th, 12th, 13th (and 111th ..) take "th" whatever their last
+// digit; every other number takes its last digit's suffix.
+TEST(DiveCodeMessages, Ordinal) {
+  EXPECT_EQ(Ordinal(1), "1st");
+  EXPECT_EQ(Ordinal(2), "2nd");
+  EXPECT_EQ(Ordinal(3), "3rd");
+  EXPECT_EQ(Ordinal(4), "4th");
+  EXPECT_EQ(Ordinal(11), "11th");
+  EXPECT_EQ(Ordinal(12), "12th");
+  EXPECT_EQ(Ordinal(13), "13th");
+  EXPECT_EQ(Ordinal(21), "21st");
+  EXPECT_EQ(Ordinal(22), "22nd");
+  EXPECT_EQ(Ordinal(112), "112th");
+  EXPECT_EQ(Ordinal(123), "123rd");
+}
+
 }  // namespace
 }  // namespace salto::design

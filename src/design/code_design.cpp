@@ -12,14 +12,6 @@ namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-std::string Ordinal(int k) {
-  const char* suffix = k % 10 == 1 && k % 100 != 11   ? "st"
-                       : k % 10 == 2 && k % 100 != 12 ? "nd"
-                       : k % 10 == 3 && k % 100 != 13 ? "rd"
-                                                      : "th";
-  return fmt::format("{}{}", k, suffix);
-}
-
 std::string What(const DiveCode& d) { return fmt::format("{} ({})", d.text, d.Describe()); }
 
 const char* ShapeName(BodyPosition p) { return p == BodyPosition::kPike ? "piked" : "tucked"; }

@@ -49,18 +49,11 @@ std::string Got(char c) {
 }
 
 // "first" .. "fifth", then "6th", "21st", ...: index is 0-based
-std::string Ordinal(int index) {
+std::string CharacterOrdinal(int index) {
   static constexpr std::array<const char*, 5> kWords = {"first", "second", "third", "fourth",
                                                         "fifth"};
   if (index < static_cast<int>(kWords.size())) return kWords[index];
-  const int n = index + 1;
-  const char* suffix = "th";
-  if (n % 100 < 11 || n % 100 > 13) {
-    if (n % 10 == 1) suffix = "st";
-    if (n % 10 == 2) suffix = "nd";
-    if (n % 10 == 3) suffix = "rd";
-  }
-  return fmt::format("{}{}", n, suffix);
+  return Ordinal(index + 1);
 }
 
 std::string Plural(int n, const char* word) {
@@ -208,7 +201,7 @@ std::optional<Failure> ReadFig(std::string_view code, const DiveCodeOptions& opt
     if (!IsDigit(code[i]))
       return Failure{i, fmt::format("the {} character must be a digit (the quarter somersaults, "
                                     "then the half twists in each somersault); got {}",
-                                    Ordinal(i), Got(code[i]))};
+                                    CharacterOrdinal(i), Got(code[i]))};
   }
   const char symbol = code[n - 1];
   if (!IsFigSymbol(symbol))
@@ -278,12 +271,12 @@ std::optional<Failure> Read(std::string_view code, const DiveCodeOptions& option
                                    n, kMaxDiveCodeLength)};
   for (int i = 0; i < n; ++i) {
     if (code[i] == ' ' || code[i] == '\t')
-      return Failure{
-          i, fmt::format("the {} character is {}; dive codes have none", Ordinal(i), Got(code[i]))};
+      return Failure{i, fmt::format("the {} character is {}; dive codes have none",
+                                    CharacterOrdinal(i), Got(code[i]))};
     if (!IsVisibleAscii(code[i]))
       return Failure{i, fmt::format("the {} character is {}: dive codes are ASCII digits, a "
                                     "letter A-D or one of / < o",
-                                    Ordinal(i), Got(code[i]))};
+                                    CharacterOrdinal(i), Got(code[i]))};
   }
   const char last = code[n - 1];
   if (IsDigit(last))
@@ -405,6 +398,16 @@ std::string FigName(const DiveCode& d) {
 }
 
 }  // namespace
+
+std::string Ordinal(int k) {
+  const char* suffix = "th";
+  if (k % 100 < 11 || k % 100 > 13) {
+    if (k % 10 == 1) suffix = "st";
+    if (k % 10 == 2) suffix = "nd";
+    if (k % 10 == 3) suffix = "rd";
+  }
+  return fmt::format("{}{}", k, suffix);
+}
 
 std::string_view DirectionName(Direction direction) {
   switch (direction) {

@@ -138,5 +138,9 @@ DiveCode ParseDiveCode(std::string_view code, const DiveCodeOptions& options = {
 std::string_view DirectionName(Direction direction);
 /// "straight", "pike", "tuck", "free".
 std::string_view PositionName(Position position);
+/// k >= 1 as an English ordinal numeral for messages: "1st", "2nd", "3rd", "4th", "11th",
+/// "12th", "13th", "21st", ... (the somersault a code's twist lies in, a technique's place in a
+/// list).
+std::string Ordinal(int k);
 
 }  // namespace salto::design
