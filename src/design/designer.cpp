@@ -400,30 +400,21 @@ Root SolveIncreasing(const std::function<std::optional<double>(double)>& f, doub
   const auto done = [](double x) { return Root{true, false, x}; };
   std::optional<double> v = f(x0);
   if (v && std::abs(*v) <= ftol) return done(x0);
-  if (v && *v < 0) {
-    lo = x0, f_lo = *v;
-    double x = x0;
-    for (int k = 0; k < 60 && std::isnan(hi); ++k) {
-      x *= kGrow;
-      v = f(x);
-      if (v && std::abs(*v) <= ftol) return done(x);
-      if (v && *v < 0)
-        lo = x, f_lo = *v;
-      else
-        hi = x, f_hi = v ? *v : NAN;
-    }
-  } else {
-    hi = x0, f_hi = v ? *v : NAN;
-    double x = x0;
-    for (int k = 0; k < 60 && std::isnan(lo); ++k) {
-      x /= kGrow;
-      v = f(x);
-      if (v && std::abs(*v) <= ftol) return done(x);
-      if (v && *v < 0)
-        lo = x, f_lo = *v;
-      else
-        hi = x, f_hi = v ? *v : NAN;
-    }
+  // each x is one end of the bracket; from x0, step up while f < 0, down otherwise
+  const auto take = [&](double x) {
+    if (v && *v < 0)
+      lo = x, f_lo = *v;
+    else
+      hi = x, f_hi = v ? *v : NAN;
+  };
+  const bool up = v && *v < 0;
+  take(x0);
+  double x = x0;
+  for (int k = 0; k < 60 && (std::isnan(lo) || std::isnan(hi)); ++k) {
+    x = up ? x * kGrow : x / kGrow;
+    v = f(x);
+    if (v && std::abs(*v) <= ftol) return done(x);
+    take(x);
   }
   if (std::isnan(lo) || std::isnan(hi)) return {};
   // TOMS 748 sees 0 where |f| <= ftol (it stops there) and, where f is undefined, a positive
