@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "design_inputs.hpp"
 #include "progress.hpp"
 #include "salto/design/code_design.hpp"
 #include "salto/design/designer.hpp"
@@ -19,8 +20,6 @@
 #include "salto/design/scan.hpp"
 #include "salto/design/technique_search.hpp"
 #include "salto/io/dive_file.hpp"
-#include "salto/presets/human.hpp"
-#include "salto/presets/one_arm_diver.hpp"
 #include "salto/units.hpp"
 
 namespace salto::cli {
@@ -189,28 +188,17 @@ Resolved Resolve(const BodyArgs& a,
     throw BadInput(fmt::format("--split: found {}; expected a share in [0, 1]", a.split));
   std::vector<design::ShapeChange> moves;
   for (const std::string& m : a.moves) moves.push_back(ParseMove(m));
-  Resolved r;
-  design::Technique base;
-  std::optional<Dive> dive;
-  if (a.body == "one_arm_diver") {
-    r.body = std::make_unique<BodyModel>(BodyModel::Build(OneArmDiver()));
-    base = design::OneArmTechnique(a.move_time);
-  } else if (a.body == "human") {
-    r.body = std::make_unique<BodyModel>(BodyModel::Build(Human()));
-    base = design::HumanTechniqueIn(position, a.move_time);
-  } else {
-    dive.emplace(LoadBody(a.body));
-    if (dive->duration == 0) r.body_file = a.body;
-    if (moves.empty() && a.start.empty() && a.contact_tilt == 0)
-      throw BadInput(
-          fmt::format("--body {}: a body from a file needs its twist-starting move: give --move "
-                      "COORD:FROM_DEG:TO_DEG (or --start, --contact-tilt)",
-                      a.body));
-    r.body = std::make_unique<BodyModel>(dive->body);
-  }
+  DesignBody body = LoadDesignBody(a.body, position, a.move_time);
+  if (body.dive && moves.empty() && a.start.empty() && a.contact_tilt == 0)
+    throw BadInput(
+        fmt::format("--body {}: a body from a file needs its twist-starting move: give --move "
+                    "COORD:FROM_DEG:TO_DEG (or --start, --contact-tilt)",
+                    a.body));
   const Profile profile = ProfileNamed(a.profile).value();  // checked by --profile
-  r.technique = design::ComposeTechnique(*r.body, base, moves, dive ? &dive->motion : nullptr,
-                                         a.move_time, profile);
+  Resolved r;
+  r.technique = TechniqueOn(body, moves, a.move_time, profile);
+  r.body = std::move(body.model);
+  r.body_file = body.body_file;
   for (const std::string& m : a.start)
     r.technique.start.push_back(ParseActionMove(m, "--start", profile));
   for (const std::string& m : a.stop)
@@ -262,14 +250,6 @@ struct DesignArgs {
 
 using CodeTarget = design::CodeRequest;
 
-std::string Ordinal(int k) {
-  const char* suffix = k % 10 == 1 && k % 100 != 11   ? "st"
-                       : k % 10 == 2 && k % 100 != 12 ? "nd"
-                       : k % 10 == 3 && k % 100 != 13 ? "rd"
-                                                      : "th";
-  return fmt::format("{}{}", k, suffix);
-}
-
 // Reads --code (and --direction) into a target with flight time T (s), refusing what the
 // designer cannot make: the piked and tucked somersault shapes, and FIG codes that twist in more
 // than one somersault. split_given: --split was given (a FIG code's twisting somersault sets it).
@@ -279,15 +259,7 @@ struct CodeArgs {
   double flight_time = 0;
 };
 CodeTarget TargetOfCode(const CodeArgs& a) {
-  design::DiveCodeOptions options;
-  if (a.direction == "forward") options.fig_direction = design::Direction::kForward;
-  if (a.direction == "back") options.fig_direction = design::Direction::kBack;
-  design::DiveCode d;
-  try {
-    d = design::ParseDiveCode(a.code, options);
-  } catch (const design::DiveCodeError& e) {
-    throw BadInput(e.what());
-  }
+  const design::DiveCode d = ParseCode(a.code, a.direction);
   if (d.notation == design::Notation::kWorldAquatics && !a.direction.empty())
     throw BadInput(
         fmt::format("--direction: {} is a World Aquatics dive number, which names its "
@@ -327,7 +299,7 @@ int RunDesign(const DesignArgs& a) {
     throw BadInput(fmt::format(
         "--split: {} ({}) places the twist in the {} somersault, which sets the split; leave "
         "out --split",
-        coded->code.text, coded->code.Describe(), Ordinal(coded->twisting_somersault)));
+        coded->code.text, coded->code.Describe(), design::Ordinal(coded->twisting_somersault)));
   std::optional<design::Design> designed;
   double split = options.split;
   auto design_one = [&](const design::Technique& t) {
@@ -352,7 +324,7 @@ int RunDesign(const DesignArgs& a) {
         for (const std::string& why : found.refused) refused += "; " + why;
         search = fmt::format(
             "{}, the {} of the {} techniques the body's coordinates allow, tried in order{}",
-            chosen.name, Ordinal(found.chosen + 1), candidates.size(), refused);
+            chosen.name, design::Ordinal(found.chosen + 1), candidates.size(), refused);
       }
     } else {
       designed.emplace(design_one(r.technique));
@@ -396,7 +368,7 @@ int RunDesign(const DesignArgs& a) {
   std::string placed;
   if (coded && coded->twisting_somersault > 0 && n > 0)
     placed = fmt::format("the twist in the {} somersault (split {:.6g})",
-                         Ordinal(coded->twisting_somersault), options.split);
+                         design::Ordinal(coded->twisting_somersault), options.split);
   const std::string code_line =
       coded ? fmt::format("# {}: {}{}.\n", coded->code.text, coded->code.Describe(),
                           placed.empty() ? "" : "; " + placed)
@@ -555,7 +527,7 @@ int RunScan(const ScanArgs& a) {
       verdict += fmt::format(
           "; the twist in the {} somersault does not change the curve (only tau1 + tau5 "
           "counts); salto design checks that the twisting phase fits in it",
-          Ordinal(coded->twisting_somersault));
+          design::Ordinal(coded->twisting_somersault));
     report += fmt::format("# {}: {}: {}\n", coded->code.text, coded->code.Describe(), verdict);
   }
   std::cout << report;
