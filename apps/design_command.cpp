@@ -348,7 +348,7 @@ int RunDesign(const DesignArgs& a) {
   const std::string check = fmt::format(
       "somersault error {:.2e} rad, twist error {:.2e} rad, off the somersault axis {:.2e} rad",
       d.somersault_error, d.twist_error, d.off_axis);
-  // the command that makes this file again (without --out and --name)
+  // the command that makes this file again (without --out)
   std::string command =
       coded
           ? fmt::format("salto design --body {} --code {}{} --flight-time {}", a.body.body, a.code,
@@ -364,6 +364,7 @@ int RunDesign(const DesignArgs& a) {
   if (a.body.return_timing != "auto") command += " --return " + a.body.return_timing;
   if (a.body.split != 0) command += fmt::format(" --split {}", a.body.split);
   if (a.body.no_joint_ranges) command += " --no-joint-ranges";
+  command += NameOption(a.name);
   // for a code: what it means, and where the twist was placed
   std::string placed;
   if (coded && coded->twisting_somersault > 0 && n > 0)

@@ -40,4 +40,11 @@ design::DiveCode ParseCode(const std::string& code, const std::string& direction
   }
 }
 
+std::string NameOption(const std::string& name) {
+  if (name.empty()) return "";
+  std::string quoted = " --name '";
+  for (char c : name) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 }  // namespace salto::cli

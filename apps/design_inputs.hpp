@@ -41,4 +41,8 @@ design::Technique TechniqueOn(const DesignBody& body, const std::vector<design::
 /// BadInput with the parser's message.
 design::DiveCode ParseCode(const std::string& code, const std::string& direction);
 
+/// " --name 'NAME'" for a header's command (the name in single quotes for a POSIX shell, a quote
+/// inside it as '\''), or "" for no name.
+std::string NameOption(const std::string& name);
+
 }  // namespace salto::cli

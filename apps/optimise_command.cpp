@@ -111,7 +111,7 @@ nlohmann::json ParametersJson(const std::vector<design::OptimiseParameter>& ps) 
   return j;
 }
 
-// The command that makes the same file again (without --out, --history, --name, --threads and
+// The command that makes the same file again (without --out, --history, --threads and
 // the output switches), for the file's header.
 std::string CommandOf(const OptimiseArgs& a) {
   const design::OptimiseOptions defaults, &o = a.options;
@@ -142,7 +142,7 @@ std::string CommandOf(const OptimiseArgs& a) {
   if (o.local_evaluations != defaults.local_evaluations)
     c += fmt::format(" --local-evaluations {}", o.local_evaluations);
   if (o.seed != defaults.seed) c += fmt::format(" --seed {}", o.seed);
-  return c;
+  return c + NameOption(a.name);
 }
 
 std::string HistoryCsv(const design::OptimiseResult& r) {

@@ -351,6 +351,25 @@ std::string HeaderCommand(const std::string& file) {
   return a == std::string::npos || b == std::string::npos ? "" : text.substr(a + 7, b - a - 7);
 }
 
+// A dive's own name (with a quote in it) is part of the header's command: the command makes the
+// same file again, name and all.
+TEST(DesignCli, TheHeaderCommandKeepsTheName) {
+  const auto dir = TempDir();
+  const std::string out = (dir / "named.yaml").string();
+  ASSERT_EQ(RunCommand(Salto("design -q --body one_arm_diver --somersaults 1.5 --twists 1 "
+                             "--flight-time 1.7 --name \"Anna's full\" --out " +
+                             out))
+                .status,
+            0);
+  EXPECT_EQ(io::LoadDiveFile(out).name, "Anna's full");
+  const std::string command = HeaderCommand(out);
+  EXPECT_NE(command.find(" --name 'Anna'\\''s full'"), std::string::npos) << command;
+  const std::string again = (dir / "again.yaml").string();
+  ASSERT_EQ(RunCommand(Salto(command + " -q --out " + again)).status, 0);
+  EXPECT_EQ(ReadFile(out), ReadFile(again));
+  std::filesystem::remove_all(dir);
+}
+
 // The human preset's arm action cannot twist 3 times in 1.5 somersaults in 1.7 s (it needs
 // 15.5 s): the designer searches on and designs 5136D with the second technique of its list,
 // says which and why, and the header's command (no --move) makes the same file again.
