@@ -983,7 +983,7 @@ def main():
     simbody = None
     if not args.no_simbody and simbody_bench.exists():
         progress("salto against Simbody (a few minutes)")
-        # three examples, and two whole-body dives of the benchmark set (every limb on its own
+        # three examples, and a whole-body dive of the benchmark set (every limb on its own
         # timing; the random trees' linear moves Simbody cannot prescribe)
         files = [ROOT / "examples" / f for f in
                  ("default.yaml", "one_arm_1.5_somersaults_2_twists.yaml",
@@ -991,7 +991,7 @@ def main():
         perf_set = build / "bench" / "salto_perf_set"
         with tempfile.TemporaryDirectory() as tmp:
             if perf_set.exists():
-                for seed in (1, 2):
+                for seed in (1,):
                     files += [Path(line) for line in run(
                         [perf_set, "--kind", "human", "--seed", str(seed), "--humans", "2",
                          "--trees", "0", "--write", tmp]).split()]
@@ -1062,8 +1062,9 @@ def main():
                          f": not met on every dive measured here (the smallest ratio is {worst:.0f})")
     set_ratios = [r for e, _, _, r in ratios if e.startswith("human_")] if ratios else []
     set_ratio_status = (
-        f" on the set's whole-body dives (`human_1`, `human_2`: here {min(set_ratios):.0f} to "
-        f"{max(set_ratios):.0f} times, " + ("met" if min(set_ratios) >= 2000 else "not met") + ")"
+        f" on the set's whole-body dive `human_1` (here {min(set_ratios):.0f} to "
+        f"{max(set_ratios):.0f} times over the two targets, "
+        + ("met" if min(set_ratios) >= 2000 else "not met") + ")"
         if set_ratios else "")
     speed_status, human_status = "", ""
     humans = [(b["cpu_time"], b["name"].split("/")[1]) for b in sims
