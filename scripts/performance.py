@@ -1060,7 +1060,7 @@ def main():
         target_status = (f": met on every dive and target measured here (the smallest ratio is "
                          f"{worst:.0f})" if worst >= 1000 else
                          f": not met on every dive measured here (the smallest ratio is {worst:.0f})")
-    set_ratios = [r for e, _, _, r in ratios if e.startswith("human_")] if ratios else []
+    set_ratios = [r for e, _, _, r in ratios if re.fullmatch(r"human_\d+", e)] if ratios else []
     set_ratio_status = (
         f" on the set's whole-body dive `human_1` (here {min(set_ratios):.0f} to "
         f"{max(set_ratios):.0f} times over the two targets, "
