@@ -31,9 +31,10 @@ using DiveState = std::array<double, 8>;
 /// use one per thread; model and motion must outlive it.
 ///
 /// Per interval the segments that do not move relative to B are summed once and per
-/// evaluation only the moving ones; a rigid interval computes I^-1 once; limbs swung by one
-/// coordinate cost a few multiply-adds (fitted trigonometric polynomials); the terms of recent
-/// times are remembered, so the stages of a Runge-Kutta step that share a time share the work.
+/// evaluation only the moving ones, each driven segment with the segments welded below it as one
+/// body; a rigid interval computes I^-1 once; limbs swung alike on one common angle cost a few
+/// multiply-adds (one fitted trigonometric polynomial); the terms of recent times are
+/// remembered, so the stages of a Runge-Kutta step that share a time share the work.
 class ReducedDynamics {
  public:
   /// l_ref: the scale of L_B in the state, kg m^2/s (> 0).
