@@ -1,6 +1,7 @@
 // The designer and the scan in Python (design/designer.hpp, design/scan.hpp): what
 // `salto design` and `salto scan` compute, with the same messages. DesignError becomes
 // salto.DesignError (a ValueError) whose text is what the command line prints after "salto: ".
+#include <fmt/format.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -69,6 +70,29 @@ py::dict TimingsDict(const design::Timings& t) {
   d["tau4"] = t.tau4;
   d["tau5"] = t.tau5;
   d["flight_time"] = t.flight_time();
+  return d;
+}
+
+design::DiveCode ParseCodeArg(const std::string& code, const std::string& direction) {
+  design::DiveCodeOptions options;
+  if (direction == "forward")
+    options.fig_direction = design::Direction::kForward;
+  else if (direction == "back")
+    options.fig_direction = design::Direction::kBack;
+  else if (!direction.empty())
+    throw py::value_error("direction: found '" + direction +
+                          "'; expected forward or back (the direction of a FIG code)");
+  design::DiveCode d;
+  try {
+    d = design::ParseDiveCode(code, options);
+  } catch (const design::DiveCodeError& e) {
+    throw py::value_error(std::string("code: ") + e.what());
+  }
+  if (d.notation == design::Notation::kWorldAquatics && !direction.empty())
+    throw py::value_error(fmt::format(
+        "direction: {} is a World Aquatics dive number, which names its direction ({}); "
+        "direction is for FIG codes",
+        d.text, design::DirectionName(d.direction)));
   return d;
 }
 
@@ -173,12 +197,13 @@ py::dict DesignDict(design::Design& d) {
 
 py::dict ScanDict(const design::ScanResult& s) {
   const size_t n = s.rows.size();
-  py::array_t<int> twists(static_cast<py::ssize_t>(n));
+  py::array_t<int> twists(static_cast<py::ssize_t>(n)), half(static_cast<py::ssize_t>(n));
   py::array_t<bool> feasible(static_cast<py::ssize_t>(n));
   std::vector<double> l(n), flight(n), pure(n), tau3(n), tau4(n);
   for (size_t i = 0; i < n; ++i) {
     const design::ScanRow& r = s.rows[i];
     twists.mutable_data()[i] = r.twists;
+    half.mutable_data()[i] = r.half_twists;
     feasible.mutable_data()[i] = r.feasible;
     l[i] = r.l;
     flight[i] = r.flight_time;
@@ -188,6 +213,7 @@ py::dict ScanDict(const design::ScanResult& s) {
   }
   py::dict rows;
   rows["twists"] = twists;
+  rows["half_twists"] = half;
   rows["l"] = Array(l);
   rows["flight_time"] = Array(flight);
   rows["pure_somersault"] = Array(pure);
@@ -198,6 +224,7 @@ py::dict ScanDict(const design::ScanResult& s) {
   for (const design::TwistLimit& lim : s.limits) {
     py::dict d;
     d["twists"] = lim.twists;
+    d["half_twists"] = lim.half_twists;
     d["reachable"] = lim.reachable;
     d["min_somersaults"] = lim.min_somersaults;
     d["l_max"] = lim.l_max;
@@ -213,6 +240,9 @@ py::dict ScanDict(const design::ScanResult& s) {
   const design::ScanOptions& o = s.options;
   options["somersaults"] = o.somersaults;
   options["max_twists"] = o.max_twists;
+  options["half_twists"] = o.half_twists;
+  options["direction"] =
+      o.direction == design::SomersaultDirection::kBackward ? "backward" : "forward";
   options["l_min"] = o.l_min;
   options["l_max"] = o.l_max;
   options["l_step"] = o.l_step;
@@ -222,6 +252,7 @@ py::dict ScanDict(const design::ScanResult& s) {
   out["rows"] = rows;
   out["limits"] = limits;
   out["max_feasible_twists"] = s.max_feasible_twists;
+  out["max_feasible_half_twists"] = s.max_feasible_half_twists;
   out["options"] = options;
   return out;
 }
@@ -229,6 +260,13 @@ py::dict ScanDict(const design::ScanResult& s) {
 py::object* design_error = nullptr;  // salto.DesignError, set once, never freed
 
 }  // namespace
+
+void RaiseDesignError(const design::DesignError& error, const std::string& prefix) {
+  py::object exc = (*design_error)(prefix + design::Describe(error));
+  exc.attr("kind") = KindName(error.kind());
+  PyErr_SetObject(design_error->ptr(), exc.ptr());
+  throw py::error_already_set();
+}
 
 void RegisterDesign(py::module_& m) {
   {
@@ -248,6 +286,9 @@ void RegisterDesign(py::module_& m) {
     design["joint_ranges"] = true;
     scan["somersaults"] = scan_options.somersaults;
     scan["max_twists"] = scan_options.max_twists;
+    scan["half_twists"] = scan_options.half_twists;
+    // as `salto scan`: techniques outside the ranges of motion are refused unless told otherwise
+    scan["joint_ranges"] = true;
     scan["l_min"] = scan_options.l_min;
     scan["l_max"] = scan_options.l_max;
     scan["l_step"] = scan_options.l_step;
@@ -365,19 +406,57 @@ void RegisterDesign(py::module_& m) {
       [](const py::object& body_arg, double somersaults, int max_twists, double l_min, double l_max,
          double l_step, double flight_min, double flight_max, double move_time,
          const py::object& moves, const std::string& profile, const std::string& return_timing,
-         double split, int threads, py::object progress) {
+         double split, int threads, py::object progress, const std::string& code,
+         const std::string& direction, bool half_twists, bool joint_ranges, const py::object& start,
+         const py::object& stop) {
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         const ResolvedBody body = ResolveBody(body_arg);
-        const design::Technique t = MakeTechnique(body, moves, move_time, ProfileOf(profile));
         design::ScanOptions o;
         o.somersaults = somersaults;
         o.max_twists = max_twists;
+        o.half_twists = half_twists;
         o.l_min = l_min;
         o.l_max = l_max;
         o.l_step = l_step;
         o.flight_min = flight_min;
         o.flight_max = flight_max;
         o.design = OptionsOf(return_timing, split);
+        o.design.within_ranges = joint_ranges;
+        // a code sets the somersaults, the direction and the somersault shape, as --code, with
+        // rows every half twist for an odd number of them and rows up to its twists at least
+        std::optional<design::CodeRequest> request;
+        if (!code.empty()) {
+          request = design::RequestOfCode(ParseCodeArg(code, direction), flight_max);
+          o.somersaults = request->target.somersaults;
+          o.direction = request->target.direction;
+          o.half_twists = half_twists || request->target.plus_half_twist;
+          const double twists = request->target.half_twists() / 2.0;
+          if (max_twists < twists)
+            throw py::value_error(fmt::format("max_twists {}: {} has {:g} twists; give at least {}",
+                                              max_twists, request->code.text, twists,
+                                              static_cast<int>(std::ceil(twists))));
+        }
+        const design::BodyPosition shape =
+            request ? request->position : design::BodyPosition::kStraight;
+        const Profile p = ProfileOf(profile);
+        design::Technique t;
+        if (body.preset == "human" && shape != design::BodyPosition::kStraight) {
+          // the human preset's technique in the code's shape; given moves replace it, as --move
+          std::vector<design::ShapeChange> changes;
+          for (const auto& [coordinate, from, to] :
+               moves.cast<std::vector<std::tuple<std::string, double, double>>>())
+            changes.push_back({coordinate, from, to});
+          t = design::ComposeTechnique(*body.model, design::HumanTechniqueIn(shape, move_time),
+                                       changes, nullptr, move_time, p);
+        } else
+          t = MakeTechnique(body, moves, move_time, p, py::len(start) > 0);
+        for (const auto& [coordinate, to, at, duration] :
+             start.cast<std::vector<std::tuple<std::string, double, double, double>>>())
+          t.start.push_back({coordinate, to, at, duration, p});
+        for (const auto& [coordinate, to, at, duration] :
+             stop.cast<std::vector<std::tuple<std::string, double, double, double>>>())
+          t.stop.push_back({coordinate, to, at, duration, p});
+        if (request) design::CheckCodePosition(*request, *body.model, t);
         Progress report(std::move(progress));
         design::ScanResult s;
         {
@@ -390,7 +469,9 @@ void RegisterDesign(py::module_& m) {
       py::arg("body"), py::arg("somersaults"), py::arg("max_twists"), py::arg("l_min"),
       py::arg("l_max"), py::arg("l_step"), py::arg("flight_min"), py::arg("flight_max"),
       py::arg("move_time"), py::arg("moves"), py::arg("profile"), py::arg("return_timing"),
-      py::arg("split"), py::arg("threads"), py::arg("progress"));
+      py::arg("split"), py::arg("threads"), py::arg("progress"), py::arg("code"),
+      py::arg("direction"), py::arg("half_twists"), py::arg("joint_ranges"), py::arg("start"),
+      py::arg("stop"));
 
   m.def("_scan_csv", &design::ScanCsv, py::arg("scan"));
 }

@@ -10,6 +10,7 @@
 
 #include "salto/body.hpp"
 #include "salto/design/designer.hpp"
+#include "salto/design/dive_code.hpp"
 #include "salto/dive.hpp"
 
 namespace salto::python {
@@ -38,5 +39,15 @@ design::Technique MakeTechnique(const ResolvedBody& body, const py::object& move
 /// The stage timings as salto.design and salto.optimise return them: tau1 .. tau5 and
 /// flight_time, s.
 py::dict TimingsDict(const design::Timings& t);
+
+/// `code` (a World Aquatics dive number or a FIG code) read with `direction` ("forward", "back"
+/// or "": a FIG code's own default), as the command line reads --code with --direction
+/// (apps/design_inputs.hpp); ValueError with the parser's message, for an unknown direction, and
+/// for a direction given with a World Aquatics number (which names its own).
+design::DiveCode ParseCodeArg(const std::string& code, const std::string& direction);
+
+/// Raises salto.DesignError for `error` with `prefix` before the message a front shows
+/// (design::Describe), keeping its kind.
+[[noreturn]] void RaiseDesignError(const design::DesignError& error, const std::string& prefix);
 
 }  // namespace salto::python

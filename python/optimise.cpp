@@ -2,6 +2,7 @@
 // the same messages (salto.DesignError).
 #include "salto/design/optimise.hpp"
 
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -134,7 +135,8 @@ void RegisterOptimise(py::module_& m) {
          const std::vector<std::tuple<std::string, double, double>>& bounds, double robust_ms,
          int robust_samples, double min_move_time, double max_move_time, int global_points,
          int local_starts, int local_evaluations, std::uint64_t seed, bool backward, int threads,
-         py::object progress, const std::string& move_timing) {
+         py::object progress, const std::string& move_timing, const std::string& code,
+         const std::string& direction) {
         if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
         const ResolvedBody body = ResolveBody(body_arg);
         // the preset's technique, or the dive's take-off angles held: the free coordinates move
@@ -152,6 +154,26 @@ void RegisterOptimise(py::module_& m) {
         o.target.flight_time = flight_time;
         o.target.direction = backward ? design::SomersaultDirection::kBackward
                                       : design::SomersaultDirection::kForward;
+        // a code sets somersaults, twists and direction, as `salto optimise --code`
+        if (!code.empty()) {
+          const design::DiveCode d = ParseCodeArg(code, direction);
+          if (d.position == design::Position::kPike || d.position == design::Position::kTuck)
+            throw py::value_error(fmt::format(
+                "{} ({}): the optimiser designs in the layout shape; piked and tucked codes are "
+                "not designable yet (docs/design.md)",
+                d.text, d.Describe()));
+          o.target.somersaults = d.somersaults();
+          o.target.twists = d.half_twists / 2;
+          // kept with objective "twists" too: the optimiser refuses it with the designer's
+          // numbers rather than search whole twists unasked
+          o.target.plus_half_twist = d.half_twists % 2 == 1;
+          o.target.direction = d.SomersaultSign() < 0 ? design::SomersaultDirection::kBackward
+                                                      : design::SomersaultDirection::kForward;
+          if (o.objective != design::Objective::kTwists && o.target.twists < 1 &&
+              !o.target.plus_half_twist)
+            throw py::value_error(
+                fmt::format("{} ({}) has no twist to optimise", d.text, d.Describe()));
+        }
         o.free = free;
         for (const auto& [c, lo, hi] : bounds) o.bounds.push_back({c, {lo, hi}});
         o.robust_sigma = robust_ms * 1e-3;
@@ -169,9 +191,13 @@ void RegisterOptimise(py::module_& m) {
         o.seed = seed;
         Progress report(std::move(progress));
         std::optional<design::OptimiseResult> r;
-        {
+        try {
           py::gil_scoped_release release;
           r.emplace(design::Optimise(*body.model, base, o, {threads, report.Fn()}));
+        } catch (const design::DesignError& e) {
+          // as the command line: an odd number of half twists names the code it came from
+          if (o.target.plus_half_twist && !code.empty()) RaiseDesignError(e, code + ": ");
+          throw;
         }
         return OptimiseDict(*r);
       },
@@ -180,7 +206,7 @@ void RegisterOptimise(py::module_& m) {
       py::arg("robust_samples"), py::arg("min_move_time"), py::arg("max_move_time"),
       py::arg("global_points"), py::arg("local_starts"), py::arg("local_evaluations"),
       py::arg("seed"), py::arg("backward"), py::arg("threads"), py::arg("progress"),
-      py::arg("move_timing"));
+      py::arg("move_timing"), py::arg("code"), py::arg("direction"));
 }
 
 }  // namespace salto::python

@@ -656,7 +656,8 @@ def scan(body="one_arm_diver", somersaults=_SCAN["somersaults"], max_twists=_SCA
          flight_min=_SCAN["flight_min"], flight_max=_SCAN["flight_max"],
          move_time=_SCAN["move_time"], moves=None, profile=_SCAN["profile"],
          return_timing=_SCAN["return_timing"], split=_SCAN["split"], threads=_SCAN["threads"],
-         progress=None):
+         progress=None, code=None, direction=None, half_twists=_SCAN["half_twists"],
+         joint_ranges=_SCAN["joint_ranges"], start=None, stop=None):
     """Flight time against angular momentum for 0 .. max_twists twists, as `salto scan`.
 
     For each n and each l of l_min, l_min + l_step, .. l_max, the flight time that gives
@@ -665,10 +666,10 @@ def scan(body="one_arm_diver", somersaults=_SCAN["somersaults"], max_twists=_SCA
 
     Parameters
     ----------
-    body, moves, move_time, profile, return_timing, split
+    body, moves, move_time, profile, return_timing, split, start, stop
         As for design.
     somersaults : float, optional
-        m, turns.
+        m, turns; leave at its default with a code (the code gives it).
     max_twists : int, optional
         N: rows for n = 0 .. N.
     l_min, l_max, l_step : float, optional
@@ -679,27 +680,53 @@ def scan(body="one_arm_diver", somersaults=_SCAN["somersaults"], max_twists=_SCA
         Worker threads; 0 one per core.
     progress : None, bool or callable, optional
         As for simulate_many.
+    code : str, optional
+        A World Aquatics dive number or FIG code, as --code: its somersaults, direction and
+        somersault shape (piked and tucked on the human preset), rows every half twist for an
+        odd number of half twists; max_twists must reach its twists.
+    direction : "forward" or "back", optional
+        The direction of a FIG code, as --direction (only with a FIG code).
+    half_twists : bool, optional
+        Rows every half twist, n = 0, 1/2, .. N, as --half-twists; odd ones need a technique
+        with its own stop action (`stop`), else they are infeasible.
+    joint_ranges : bool, optional
+        Refuse a technique that takes a coordinate outside its range of motion; False scans
+        anyway, as --no-joint-ranges.
 
     Returns
     -------
     ScanResult
-        rows (columns as numpy arrays), limits per n, max_feasible_twists, options;
-        scan_csv(result) is the CSV of the command.
+        rows (columns as numpy arrays, with half_twists), limits per n, max_feasible_twists,
+        max_feasible_half_twists, options; scan_csv(result) is the CSV of the command.
 
     Raises
     ------
     DesignError
-        Bad ranges or a technique that does not fit (kind "bad_request").
+        Bad ranges or a technique that does not fit (kind "bad_request"), a code that twists in
+        more than one somersault (kind "bad_request"), or a somersault shape not piked or tucked
+        enough for the code (kind "unreachable").
+    ValueError
+        A malformed code, a direction without a FIG code, somersaults given with a code, or
+        max_twists below the code's twists.
     KeyboardInterrupt
         Ctrl-C stops the scan.
     """
+    if code is None and direction is not None:
+        raise ValueError("direction goes with a FIG code (it overrides the code's direction)")
+    if code is not None and somersaults != _SCAN["somersaults"]:
+        raise ValueError("code gives the somersaults: leave out somersaults")
     body = _body(body)
     moves = _moves(moves)
+    start = _actions(start, "start")
+    stop = _actions(stop, "stop")
 
     def run(callback):
         return _salto._scan(body, float(somersaults), int(max_twists), float(l_min), float(l_max),
                             float(l_step), float(flight_min), float(flight_max), float(move_time),
-                            moves, profile, return_timing, float(split), int(threads), callback)
+                            moves, profile, return_timing, float(split), int(threads), callback,
+                            "" if code is None else str(code),
+                            "" if direction is None else str(direction), bool(half_twists),
+                            bool(joint_ranges), start, stop)
 
     d, native = _run_with_progress(progress, "scan", run)
     return _build(ScanResult, d, _native=native)
@@ -712,7 +739,7 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
              global_points=_OPTIMISE["global_points"], local_starts=_OPTIMISE["local_starts"],
              local_evaluations=_OPTIMISE["local_evaluations"], seed=_OPTIMISE["seed"],
              backward=False, threads=_OPTIMISE["threads"], progress=None,
-             move_timing=_OPTIMISE["move_timing"]):
+             move_timing=_OPTIMISE["move_timing"], code=None, direction=None):
     """Optimise the technique of a twisting somersault, as `salto optimise` (docs/optimise.md).
 
     Parameters
@@ -753,6 +780,13 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
         One move time for all free coordinates (parameter "move_time"), or each free
         coordinate's move its own duration ("COORD.duration") and start relative to the first
         free coordinate's ("COORD.at"), as --move-timing.
+    code : str, optional
+        A World Aquatics dive number or FIG code instead of somersaults, twists and backward, as
+        --code (straight or free position only: the optimiser designs in the layout shape). An
+        odd number of half twists is refused with the designer's numbers (DesignError whose
+        message starts with the code).
+    direction : "forward" or "back", optional
+        The direction of a FIG code, as --direction (only with a FIG code).
 
     Returns
     -------
@@ -764,7 +798,10 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
     DesignError
         No technique lands, or a request out of range, with the command line's message.
     ValueError
-        Not exactly one objective, or twists given with maximise or missing without.
+        Not exactly one objective, or twists given with maximise or missing without; a
+        malformed code, a piked or tucked one, one without a twist for a fixed-twist
+        objective, or somersaults, twists or backward given with a code; a direction without
+        a FIG code.
     """
     if maximise is not None and maximise != "twists":
         raise ValueError(f"maximise: found {maximise!r}; expected 'twists'")
@@ -777,9 +814,15 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
         raise ValueError("robust optimises the expected entry error: use it alone or with "
                          "maximise='twists', not with minimise")
     objective = "twists" if maximise else (minimise or "entry_error")
-    if objective == "twists" and twists is not None:
+    if code is not None:
+        if twists is not None or somersaults != _OPTIMISE["somersaults"] or backward:
+            raise ValueError("code gives the somersaults, twists and direction: leave out "
+                             "somersaults, twists and backward")
+    elif direction is not None:
+        raise ValueError("direction goes with a FIG code (it overrides the code's direction)")
+    elif objective == "twists" and twists is not None:
         raise ValueError("maximise='twists' searches the twists: leave out twists")
-    if objective != "twists" and twists is None:
+    elif objective != "twists" and twists is None:
         raise ValueError("minimise and robust optimise at fixed twists: give twists")
     if move_timing not in ("shared", "each"):
         raise ValueError(f"move_timing: found {move_timing!r}; expected 'shared' or 'each'")
@@ -795,7 +838,8 @@ def optimise(body="one_arm_diver", somersaults=_OPTIMISE["somersaults"], twists=
             [str(c) for c in free], ranges, float(robust or 0.0), int(samples),
             float(min_move_time), float(max_move_time), int(global_points), int(local_starts),
             int(local_evaluations), int(seed), bool(backward), int(threads), callback,
-            move_timing)
+            move_timing, "" if code is None else str(code),
+            "" if direction is None else str(direction))
 
     return _build(OptimiseResult, _run_with_progress(progress, "optimise", run))
 

@@ -373,6 +373,7 @@ class DesignResult:
 @dataclass(frozen=True)
 class ScanRows:
     twists: _IntArray
+    half_twists: _IntArray
     l: _FloatArray
     flight_time: _FloatArray
     pure_somersault: _FloatArray
@@ -383,6 +384,7 @@ class ScanRows:
 @dataclass(frozen=True)
 class TwistLimit:
     twists: int
+    half_twists: int
     reachable: bool
     min_somersaults: float
     l_max: float
@@ -397,6 +399,8 @@ class TwistLimit:
 class ScanOptions:
     somersaults: float
     max_twists: int
+    half_twists: bool
+    direction: str
     l_min: float
     l_max: float
     l_step: float
@@ -408,6 +412,7 @@ class ScanResult:
     rows: ScanRows
     limits: list[TwistLimit]
     max_feasible_twists: int
+    max_feasible_half_twists: int
     options: ScanOptions
 
 @dataclass(frozen=True)
@@ -522,7 +527,10 @@ def scan(body: _Body = "one_arm_diver", somersaults: float = 1.5, max_twists: in
          flight_min: float = 1.5, flight_max: float = 2.0, move_time: float = 0.25,
          moves: _Moves = None, profile: _Profile = "cosine",
          return_timing: _ReturnTiming = "auto", split: float = 0.0, threads: int = 0,
-         progress: _Progress = None) -> ScanResult: ...
+         progress: _Progress = None, code: str | None = None,
+         direction: Literal["forward", "back"] | None = None, half_twists: bool = False,
+         joint_ranges: bool = True, start: _Actions = None,
+         stop: _Actions = None) -> ScanResult: ...
 def scan_csv(result: ScanResult) -> str: ...
 def optimise(body: _Body = "one_arm_diver", somersaults: float = 1.5, twists: int | None = None,
              flight_time: float = 1.7, maximise: Literal["twists"] | None = None,
@@ -533,4 +541,5 @@ def optimise(body: _Body = "one_arm_diver", somersaults: float = 1.5, twists: in
              max_move_time: float = 0.5, global_points: int = 0, local_starts: int = 2,
              local_evaluations: int = 80, seed: int = 1, backward: bool = False,
              threads: int = 0, progress: _Progress = None,
-             move_timing: Literal["shared", "each"] = "shared") -> OptimiseResult: ...
+             move_timing: Literal["shared", "each"] = "shared", code: str | None = None,
+             direction: Literal["forward", "back"] | None = None) -> OptimiseResult: ...

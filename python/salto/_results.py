@@ -737,7 +737,9 @@ class ScanRows:
     Attributes
     ----------
     twists : ndarray of int32
-        n.
+        n in whole twists (half_twists // 2).
+    half_twists : ndarray of int32
+        n in half twists (2 n): odd in the rows of a scan with half_twists.
     l : ndarray
         kg m^2/s.
     flight_time : ndarray
@@ -751,6 +753,7 @@ class ScanRows:
     """
 
     twists: IntArray
+    half_twists: IntArray
     l: FloatArray
     flight_time: FloatArray
     pure_somersault: FloatArray
@@ -766,7 +769,9 @@ class TwistLimit:
     Attributes
     ----------
     twists : int
-        n.
+        n in whole twists (half_twists // 2).
+    half_twists : int
+        n in half twists (2 n).
     reachable : bool
         Some l gives the somersaults with n twists.
     min_somersaults : float
@@ -786,6 +791,7 @@ class TwistLimit:
     """
 
     twists: int
+    half_twists: int
     reachable: bool
     min_somersaults: float
     l_max: float
@@ -807,6 +813,10 @@ class ScanOptions:
         m, turns.
     max_twists : int
         N: rows for n = 0 .. N.
+    half_twists : bool
+        Rows every half twist (asked for, or a code with an odd number of half twists).
+    direction : str
+        "forward" or "backward" (L_B(0) = (0, -l, 0)).
     l_min, l_max, l_step : float
         kg m^2/s.
     flight_min, flight_max : float
@@ -815,6 +825,8 @@ class ScanOptions:
 
     somersaults: float
     max_twists: int
+    half_twists: bool
+    direction: str
     l_min: float
     l_max: float
     l_step: float
@@ -831,9 +843,11 @@ class ScanResult:
     rows : ScanRows
         The points.
     limits : list of TwistLimit
-        Per n = 0 .. max_twists.
+        Per n = 0 .. max_twists (every half twist with half_twists).
     max_feasible_twists : int
-        The largest n whose shortest flight fits [flight_min, flight_max]; -1 none.
+        The largest whole n whose shortest flight fits [flight_min, flight_max]; -1 none.
+    max_feasible_half_twists : int
+        The largest n in half twists (2 n) that fits, among the rows scanned; -1 none.
     options : ScanOptions
         The ranges.
     """
@@ -841,6 +855,7 @@ class ScanResult:
     rows: ScanRows
     limits: List[TwistLimit]
     max_feasible_twists: int
+    max_feasible_half_twists: int
     options: ScanOptions
     # the library's own result, for salto.scan_csv
     _native: Any = dataclasses.field(default=None, repr=False, compare=False)

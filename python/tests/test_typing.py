@@ -453,6 +453,10 @@ tau: npt.NDArray[np.float64] | None = None if p.stages is None else p.stages.tau
 d: salto.DesignResult = salto.design(twists=2, moves=["right_arm_abduction:180:0"])
 s: salto.ScanResult = salto.scan(max_twists=2, progress=lambda done, total: None)
 csv: str = salto.scan_csv(s)
+coded: salto.ScanResult = salto.scan("human", code="42/", direction="back", half_twists=True)
+halves: npt.NDArray[np.int32] = coded.rows.half_twists
+o: salto.OptimiseResult = salto.optimise(code="42/", direction="back", minimise="effort",
+                                         free="right_arm_abduction")
 b: salto.BodySummary = salto.body(dive, at=0.1)
 parent: str | None = b.segments[0].parent
 figure = salto.plot.poses(dive, r, frames=5, world=True)
@@ -467,6 +471,7 @@ BAD_USAGE = {
     "r.final.twist": "has no attribute",  # a misspelt field
     "salto.simulate(dive, integrator='euler')": "integrator",  # not a known integrator
     "salto.simulate(dive, rtol='tight')": "rtol",
+    "salto.scan(code='42/', direction='backward')": "direction",  # a FIG code's is "back"
     "len(salto.simulate_many([dive], final_only=True))": "FinalStates",
     "salto.plot.angles(r, frames=3)": "frames",  # angles takes no frames
     "salto.plot.make_all('x.yaml', 'out', samples='many')": "samples",
