@@ -16,8 +16,8 @@
 
 namespace salto::detail {
 
-/// The part of the body that moves relative to B on one interval where no faster path applies:
-/// coordinates with moves of their own timings, joints of two and three axes moving together,
+/// The part of the body that moves relative to B on one interval where the common angle does not
+/// apply (CommonAngle): coordinates with moves of their own timings, joints of two and three axes moving together,
 /// chains of moving joints (an elbow on a moving shoulder), measured angles. Each evaluation
 /// poses the segments that carry moving bodies (UpdateSegmentKinematics' formulas) and sums the
 /// composites they carry (MassSums' formulas), then Theorem 2.
