@@ -17,10 +17,10 @@
 namespace salto::detail {
 
 /// The part of the body that moves relative to B on one interval where the common angle does not
-/// apply (CommonAngle): coordinates with moves of their own timings, joints of two and three axes moving together,
-/// chains of moving joints (an elbow on a moving shoulder), measured angles. Each evaluation
-/// poses the segments that carry moving bodies (UpdateSegmentKinematics' formulas) and sums the
-/// composites they carry (MassSums' formulas), then Theorem 2.
+/// apply (CommonAngle): coordinates with moves of their own timings, joints of two and three axes
+/// moving together, chains of moving joints (an elbow on a moving shoulder), measured angles. Each
+/// evaluation poses the segments that carry moving bodies (UpdateSegmentKinematics' formulas) and
+/// sums the composites they carry (MassSums' formulas), then Theorem 2.
 ///
 /// Evaluated at up to kInertiaBatch times at once as a structure of arrays (one array over the
 /// times per quantity), one step of the kinematics at a time over all times, so that the
