@@ -85,11 +85,9 @@ TEST(Optimise, LeastMomentumLandsAndBeatsThePresetAndItsNeighbours) {
   EXPECT_EQ(r.evaluations, static_cast<int>(r.history.size()));
 }
 
-TEST(Optimise, TheResultDoesNotDependOnTheThreadCount) {
-  OptimiseOptions o = OneArmMomentum();
-  o.objective = Objective::kEffort;
-  const OptimiseResult a = Optimise(OneArm(), OneArmTechnique(), o, {1, {}});
-  const OptimiseResult b = Optimise(OneArm(), OneArmTechnique(), o, {3, {}});
+// Two runs of one search (on different thread counts) made the same evaluations, in order, and
+// found the same value.
+void ExpectTheSameSearch(const OptimiseResult& a, const OptimiseResult& b) {
   ASSERT_EQ(a.history.size(), b.history.size());
   for (size_t i = 0; i < a.history.size(); ++i) {
     EXPECT_EQ(a.history[i].x, b.history[i].x) << i;
@@ -99,6 +97,14 @@ TEST(Optimise, TheResultDoesNotDependOnTheThreadCount) {
     }
   }
   EXPECT_EQ(a.value, b.value);
+}
+
+TEST(Optimise, TheResultDoesNotDependOnTheThreadCount) {
+  OptimiseOptions o = OneArmMomentum();
+  o.objective = Objective::kEffort;
+  const OptimiseResult a = Optimise(OneArm(), OneArmTechnique(), o, {1, {}});
+  const OptimiseResult b = Optimise(OneArm(), OneArmTechnique(), o, {3, {}});
+  ExpectTheSameSearch(a, b);
   EXPECT_EQ(a.design.l, b.design.l);
 }
 
@@ -172,15 +178,7 @@ TEST(Optimise, MovesOfTheirOwnTimingAreParametersAndTheResultDoesNotDependOnTheT
   o.local_evaluations = 25;
   const OptimiseResult a = Optimise(HumanBody(), HumanTechnique(), o, {1, {}});
   const OptimiseResult b = Optimise(HumanBody(), HumanTechnique(), o, {3, {}});
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (size_t i = 0; i < a.history.size(); ++i) {
-    EXPECT_EQ(a.history[i].x, b.history[i].x) << i;
-    EXPECT_EQ(a.history[i].feasible, b.history[i].feasible) << i;
-    if (a.history[i].feasible) {
-      EXPECT_EQ(a.history[i].objective, b.history[i].objective) << i;
-    }
-  }
-  EXPECT_EQ(a.value, b.value);
+  ExpectTheSameSearch(a, b);
   std::vector<std::string> names;
   for (const OptimiseParameter& p : a.parameters) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{
