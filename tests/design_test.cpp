@@ -416,6 +416,16 @@ TEST(Design, BackwardDivesAreForwardDivesRunBackwards) {
   EXPECT_LT(b.timings.tau4, 0.25);  // the arm comes back up faster than it went down
 }
 
+// The momentum l (kg m^2/s) and the nearest approach to the axis (rad) that a refusal of odd
+// half twists reports ("At l = L kg m^2/s, ... at best A deg ..."); false if it does not.
+bool ReportedApproach(const std::string& what, double* l, double* reported) {
+  const size_t at_l = what.find("At l = "), at_best = what.find("at best ");
+  if (at_l == std::string::npos || at_best == std::string::npos) return false;
+  *l = std::stod(what.substr(at_l + 7));
+  *reported = std::stod(what.substr(at_best + 8)) * kPi / 180;
+  return true;
+}
+
 // After an odd number of half twists the body faces the other way, and the move back (stage 2
 // reversed) turns L_B further from the axis instead of onto it: with L_B = (0, -l, 0) the
 // whole-twist condition becomes a half-twist one, and no tau3 meets it. A scan over two twist
@@ -437,11 +447,8 @@ TEST(Design, OddHalfTwistsCannotStopOnTheAxis) {
             std::string::npos)
       << what;
   // the momentum and the nearest approach it reports, checked by an independent scan
-  const size_t at_l = what.find("At l = "), at_best = what.find("at best ");
-  ASSERT_NE(at_l, std::string::npos) << what;
-  ASSERT_NE(at_best, std::string::npos) << what;
-  const double l = std::stod(what.substr(at_l + 7));
-  const double reported = std::stod(what.substr(at_best + 8)) * kPi / 180;
+  double l = 0, reported = 0;
+  ASSERT_TRUE(ReportedApproach(what, &l, &reported)) << what;
   const KickEstimate k = EstimateKick(OneArm(), OneArmTechnique());
   const double T_t = k.period / l;
   double nearest_whole = INFINITY, nearest_half = INFINITY;
@@ -495,11 +502,8 @@ TEST(Design, AnOwnStopActionRefusesOddHalfTwistsWithTheNearestApproach) {
                       "technique's own stop action"),
             std::string::npos)
       << what;
-  const size_t at_l = what.find("At l = "), at_best = what.find("at best ");
-  ASSERT_NE(at_l, std::string::npos) << what;
-  ASSERT_NE(at_best, std::string::npos) << what;
-  const double l = std::stod(what.substr(at_l + 7));
-  const double reported = std::stod(what.substr(at_best + 8)) * kPi / 180;
+  double l = 0, reported = 0;
+  ASSERT_TRUE(ReportedApproach(what, &l, &reported)) << what;
   const KickEstimate k = EstimateKick(OneArm(), t);
   const double T_t = k.period / l;
   double nearest_half = INFINITY;

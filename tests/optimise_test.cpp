@@ -108,6 +108,22 @@ TEST(Optimise, TheResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(a.design.l, b.design.l);
 }
 
+// The integral of the squared joint rates over the dive, by the midpoint rule on each of the five
+// stages between `ends` (20000 points each: the rates' kinks lie on the stage ends).
+double SquaredRatesByMidpoints(const Dive& d, const double (&ends)[6]) {
+  std::vector<double> q(d.body.num_coordinates()), qdot(q.size());
+  double sum = 0;
+  for (int k = 0; k + 1 < 6; ++k) {
+    const int steps = 20000;
+    const double dt = (ends[k + 1] - ends[k]) / steps;
+    for (int i = 0; i < steps; ++i) {
+      d.motion.Evaluate(ends[k] + (i + 0.5) * dt, q.data(), qdot.data());
+      for (double v : qdot) sum += v * v * dt;
+    }
+  }
+  return sum;
+}
+
 TEST(Optimise, TheEffortsClosedFormIsTheIntegralOfTheSquaredJointRates) {
   for (Profile profile : {Profile::kCosine, Profile::kQuintic, Profile::kLinear}) {
     Technique t = HumanTechnique(0.3);
@@ -118,16 +134,7 @@ TEST(Optimise, TheEffortsClosedFormIsTheIntegralOfTheSquaredJointRates) {
     // midpoint rule on the motion's rates, stage by stage (the linear profile's rate jumps at
     // the stage ends): error ~ dt^2 times the squared rate's second derivative, ~1e-9 relative
     const double ends[] = {0, 0.1, 0.4, 0.9, 1.17, 1.37};
-    std::vector<double> q(HumanBody().num_coordinates()), qdot(q.size());
-    double sum = 0;
-    for (int k = 0; k + 1 < 6; ++k) {
-      const int steps = 20000;
-      const double dt = (ends[k + 1] - ends[k]) / steps;
-      for (int i = 0; i < steps; ++i) {
-        d.motion.Evaluate(ends[k] + (i + 0.5) * dt, q.data(), qdot.data());
-        for (double v : qdot) sum += v * v * dt;
-      }
-    }
+    const double sum = SquaredRatesByMidpoints(d, ends);
     EXPECT_NEAR(Effort(t, 0.3, 0.27), sum, 1e-6 * sum) << ProfileName(profile);
   }
 }
@@ -151,16 +158,7 @@ TEST(Optimise, TheEffortOfMovesWithTheirOwnTimingIsTheIntegralOfTheSquaredJointR
     // midpoint rule as above; the rates are continuous (cosine and quintic moves), so the
     // kinks of the squared rate inside an action cost O(dt^2) too
     const double ends[] = {0, 0.1, 0.1 + tau2, 0.6 + tau2, 0.6 + tau2 + tau4, 0.8 + tau2 + tau4};
-    std::vector<double> q(HumanBody().num_coordinates()), qdot(q.size());
-    double sum = 0;
-    for (int k = 0; k + 1 < 6; ++k) {
-      const int steps = 20000;
-      const double dt = (ends[k + 1] - ends[k]) / steps;
-      for (int i = 0; i < steps; ++i) {
-        d.motion.Evaluate(ends[k] + (i + 0.5) * dt, q.data(), qdot.data());
-        for (double v : qdot) sum += v * v * dt;
-      }
-    }
+    const double sum = SquaredRatesByMidpoints(d, ends);
     EXPECT_NEAR(Effort(t, tau2, tau4), sum, 1e-6 * sum) << own_stop;
   }
 }
